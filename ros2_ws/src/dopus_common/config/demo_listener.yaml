@@ -1,0 +1,3 @@
+demo_listener:
+  ros__parameters:
+    topic: /demo/chatter

@@ -1,0 +1,4 @@
+demo_talker:
+  ros__parameters:
+    rate_hz: 5.0
+    topic: /demo/chatter

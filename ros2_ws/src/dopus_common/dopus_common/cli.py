@@ -1,0 +1,36 @@
+"""The `./dopus` subcommands. Each package adds its own through ``<package>.cli.register``."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+PACKAGE_CLIS = ("dopus_common.commands", "dopus_sim.cli", "dopus_perception.cli", "dopus_control.cli")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="./dopus", description="DopUS robotic ultrasound screening")
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for module_name in PACKAGE_CLIS:
+        try:
+            module = importlib.import_module(module_name)
+        except ModuleNotFoundError as err:
+            if not err.name or not module_name.startswith(err.name):
+                raise
+            continue
+        module.register(subparsers)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    return int(args.func(args) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

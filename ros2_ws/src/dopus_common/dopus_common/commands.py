@@ -1,0 +1,110 @@
+"""Workspace subcommands: test, launch, doctor (``exec`` is handled by the ./dopus bootstrap itself)."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(os.environ.get("DOPUS_ROOT", Path(__file__).resolve().parents[4]))
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    test = subparsers.add_parser("test", help="lint (ruff) and run the whole test suite (pytest)")
+    test.add_argument("pytest_args", nargs=argparse.REMAINDER, help="extra pytest arguments")
+    test.set_defaults(func=cmd_test)
+
+    launch = subparsers.add_parser("launch", help="start the nodes a launch YAML names")
+    launch.add_argument("config", type=Path, help="launch YAML (see launch/*.yaml)")
+    launch.add_argument("--single-process", action="store_true", help="all nodes in one process")
+    launch.add_argument("--ros-domain-id", type=int, default=None, help="ROS_DOMAIN_ID for this graph")
+    launch.set_defaults(func=cmd_launch)
+
+    doctor = subparsers.add_parser("doctor", help="print versions, RMW, dopus_msgs and GPU status")
+    doctor.set_defaults(func=cmd_doctor)
+
+    subparsers.add_parser("exec", help="run a command in the project's environment: ./dopus exec -- CMD")
+
+
+def cmd_test(args: argparse.Namespace) -> int:
+    lint = subprocess.run([sys.executable, "-m", "ruff", "check", "."], cwd=ROOT)
+    if lint.returncode != 0:
+        print("[dopus] ruff found problems (above); fix them or run `./dopus exec -- ruff check --fix .`")
+        return lint.returncode
+    extra = [a for a in args.pytest_args if a != "--"]
+    return subprocess.run([sys.executable, "-m", "pytest", *extra], cwd=ROOT).returncode
+
+
+def cmd_launch(args: argparse.Namespace) -> int:
+    from dopus_common.launch import LaunchError, launch
+
+    if args.ros_domain_id is not None and not 0 <= args.ros_domain_id <= 232:
+        print(f"[launch] error: --ros-domain-id must be in 0..232, got {args.ros_domain_id}")
+        return 2
+    try:
+        return launch(args.config, single_process=args.single_process, domain_id=args.ros_domain_id)
+    except LaunchError as err:
+        print(f"[launch] error: {err}")
+        return 2
+
+
+def _version(module: str) -> str:
+    try:
+        mod = importlib.import_module(module)
+    except Exception as err:  # doctor reports, never crashes
+        return f"NOT AVAILABLE ({err.__class__.__name__}: {err})"
+    return str(getattr(mod, "__version__", "ok"))
+
+
+def _check_msgs() -> str:
+    try:
+        import rclpy
+        from dopus_msgs.action import FanMotion  # noqa: F401
+        from dopus_msgs.msg import DuplexFrame
+
+        import dopus_common.ros  # noqa: F401
+
+        context = rclpy.Context()
+        rclpy.init(context=context)
+        node = rclpy.create_node("dopus_doctor", context=context)
+        node.create_publisher(DuplexFrame, "/dopus_doctor/probe", 1)
+        node.destroy_node()
+        rclpy.shutdown(context=context)
+        return "ok (messages import and a publisher can be created)"
+    except Exception as err:
+        return f"FAILED: {err}"
+
+
+def _gpu() -> str:
+    try:
+        import torch
+    except Exception as err:
+        return f"torch not available ({err})"
+    if torch.cuda.is_available():
+        return f"CUDA: {torch.cuda.get_device_name(0)}"
+    return "no CUDA GPU (CPU inference)"
+
+
+def cmd_doctor(args: argparse.Namespace) -> int:
+    rows = [
+        ("python", sys.version.split()[0]),
+        ("root", str(ROOT)),
+        ("RMW_IMPLEMENTATION", os.environ.get("RMW_IMPLEMENTATION", "(default)")),
+        ("ROS_DOMAIN_ID", os.environ.get("ROS_DOMAIN_ID", "(default 0)")),
+        ("rclpy", _version("rclpy")),
+        ("torch", _version("torch")),
+        ("opencv", _version("cv2")),
+        ("pybullet", "ok" if _version("pybullet") else "missing"),
+        ("pinocchio", _version("pinocchio")),
+        ("mcap", _version("mcap")),
+        ("h5py", _version("h5py")),
+        ("dopus_msgs", _check_msgs()),
+        ("gpu", _gpu()),
+    ]
+    width = max(len(k) for k, _ in rows)
+    for key, value in rows:
+        print(f"{key:<{width}}  {value}")
+    return 0 if rows[11][1].startswith("ok") else 1

@@ -1,0 +1,235 @@
+"""The DopUS launcher: start the nodes a YAML names, each in its own process or all in one.
+
+Launch file format::
+
+    use_sim_time: false            # optional, passed to every node
+    nodes:
+      - module: dopus_common.nodes.demo_talker   # a module with NODE (class) and main()
+        name: talker                              # optional, the node's name (default: module's)
+        params: path/to/extra.yaml                # optional, after <package>/config/<node>.yaml
+        parameters: {rate_hz: 5.0}                # optional inline overrides (last word)
+
+Each node gets ``<package>/config/<node name>.yaml`` when it exists. In process mode every node is a
+child ``python -m <module>``; Ctrl-C/SIGTERM are forwarded, and a child that dies makes the launcher stop
+the rest and exit non-zero naming it. A child that exits 0 by itself ends the graph cleanly.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class LaunchError(RuntimeError):
+    """The launch file is malformed or names something that does not exist."""
+
+
+@dataclass
+class NodeSpec:
+    module: str
+    name: str
+    param_files: list[Path] = field(default_factory=list)
+    parameters: dict[str, Any] = field(default_factory=dict)
+
+
+def _package_dir(module: str) -> Path:
+    spec = importlib.util.find_spec(module.split(".")[0])
+    if spec is None or not spec.submodule_search_locations:
+        raise LaunchError(f"package of module '{module}' not found")
+    return Path(next(iter(spec.submodule_search_locations))).parent
+
+
+def _default_name(module: str) -> str:
+    return module.rsplit(".", 1)[-1]
+
+
+def load_launch_file(path: Path) -> tuple[list[NodeSpec], bool]:
+    """Parse a launch YAML into node specs and the use_sim_time flag."""
+    try:
+        doc = yaml.safe_load(Path(path).read_text()) or {}
+    except (OSError, yaml.YAMLError) as err:
+        raise LaunchError(f"cannot read launch file {path}: {err}") from err
+    entries = doc.get("nodes")
+    if not isinstance(entries, list) or not entries:
+        raise LaunchError(f"{path}: 'nodes' must be a non-empty list")
+    base = Path(path).resolve().parent
+    specs = [_node_spec(entry, base, path) for entry in entries]
+    names = [s.name for s in specs]
+    if len(set(names)) != len(names):
+        raise LaunchError(f"{path}: node names must be unique, got {names}")
+    return specs, bool(doc.get("use_sim_time", False))
+
+
+def _node_spec(entry: Any, base: Path, path: Path) -> NodeSpec:
+    if not isinstance(entry, dict) or "module" not in entry:
+        raise LaunchError(f"{path}: every node needs a 'module', got {entry!r}")
+    module = str(entry["module"])
+    if importlib.util.find_spec(module) is None:
+        raise LaunchError(f"{path}: module '{module}' not found")
+    name = str(entry.get("name") or _default_name(module))
+    files = []
+    default_yaml = _package_dir(module) / "config" / f"{_default_name(module)}.yaml"
+    if default_yaml.exists():
+        files.append(default_yaml)
+    if entry.get("params"):
+        extra = Path(entry["params"])
+        extra = extra if extra.is_absolute() else base / extra
+        if not extra.exists():
+            raise LaunchError(f"{path}: params file {extra} not found")
+        files.append(extra)
+    parameters = entry.get("parameters") or {}
+    if not isinstance(parameters, dict):
+        raise LaunchError(f"{path}: 'parameters' of {name} must be a mapping")
+    return NodeSpec(module=module, name=name, param_files=files, parameters=dict(parameters))
+
+
+def _rename_params_file(src: Path, default_name: str, name: str, tmpdir: Path) -> Path:
+    """A node's default YAML is keyed by its default name; re-key it when the node is renamed."""
+    if default_name == name:
+        return src
+    doc = yaml.safe_load(src.read_text()) or {}
+    if default_name in doc:
+        doc = {name: doc[default_name]}
+    out = tmpdir / f"{name}-{src.name}"
+    out.write_text(yaml.safe_dump(doc))
+    return out
+
+
+def ros_args(spec: NodeSpec, use_sim_time: bool, tmpdir: Path) -> list[str]:
+    """The --ros-args a node is started with (name, params files, overrides)."""
+    args = ["--ros-args", "-r", f"__node:={spec.name}"]
+    default_name = _default_name(spec.module)
+    for f in spec.param_files:
+        args += ["--params-file", str(_rename_params_file(f, default_name, spec.name, tmpdir))]
+    overrides = dict(spec.parameters)
+    overrides["use_sim_time"] = use_sim_time
+    inline = tmpdir / f"{spec.name}-overrides.yaml"
+    inline.write_text(yaml.safe_dump({spec.name: {"ros__parameters": overrides}}))
+    return args + ["--params-file", str(inline)]
+
+
+class ProcessLauncher:
+    """Run each node as a child process; forward signals; fail loudly when one dies."""
+
+    def __init__(self, specs: list[NodeSpec], use_sim_time: bool, domain_id: int | None,
+                 shutdown_timeout_s: float = 10.0) -> None:
+        self.specs = specs
+        self.use_sim_time = use_sim_time
+        self.domain_id = domain_id
+        self.shutdown_timeout_s = shutdown_timeout_s
+        self.children: dict[str, subprocess.Popen] = {}
+        self._stopping = False
+
+    def _env(self) -> dict[str, str]:
+        env = dict(os.environ)
+        if self.domain_id is not None:
+            env["ROS_DOMAIN_ID"] = str(self.domain_id)
+        env["PYTHONUNBUFFERED"] = "1"
+        return env
+
+    def _pipe_output(self, name: str, proc: subprocess.Popen) -> None:
+        for line in iter(proc.stdout.readline, ""):
+            sys.stdout.write(f"[{name}] {line}")
+            sys.stdout.flush()
+
+    def start(self, tmpdir: Path) -> None:
+        for spec in self.specs:
+            cmd = [sys.executable, "-m", spec.module, *ros_args(spec, self.use_sim_time, tmpdir)]
+            proc = subprocess.Popen(
+                cmd, env=self._env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                start_new_session=True,  # signals reach children only through us, once
+            )
+            self.children[spec.name] = proc
+            threading.Thread(target=self._pipe_output, args=(spec.name, proc), daemon=True).start()
+            print(f"[launch] started {spec.name} (pid {proc.pid})", flush=True)
+
+    def request_stop(self, *_: Any) -> None:
+        self._stopping = True
+
+    def stop_all(self) -> None:
+        for proc in self.children.values():
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGINT)
+        deadline = time.monotonic() + self.shutdown_timeout_s
+        for name, proc in self.children.items():
+            try:
+                proc.wait(timeout=max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                print(f"[launch] {name} did not stop within {self.shutdown_timeout_s:.0f} s; killing it", flush=True)
+                proc.kill()
+                proc.wait()
+
+    def run(self) -> int:
+        signal.signal(signal.SIGINT, self.request_stop)
+        signal.signal(signal.SIGTERM, self.request_stop)
+        with tempfile.TemporaryDirectory(prefix="dopus-launch-") as tmp:
+            self.start(Path(tmp))
+            code = self._monitor()
+            self.stop_all()
+        failed = [n for n, p in self.children.items() if p.returncode not in (0, -signal.SIGINT) and code == 0]
+        if failed:
+            print(f"[launch] node(s) exited uncleanly on shutdown: {', '.join(failed)}", flush=True)
+            return 1
+        return code
+
+    def _monitor(self) -> int:
+        while not self._stopping:
+            for name, proc in self.children.items():
+                rc = proc.poll()
+                if rc is None:
+                    continue
+                if rc == 0:
+                    print(f"[launch] {name} finished; shutting the graph down", flush=True)
+                    return 0
+                print(f"[launch] error: node '{name}' died with exit code {rc}", flush=True)
+                return 1
+            time.sleep(0.05)
+        print("[launch] shutdown requested; stopping all nodes", flush=True)
+        return 0
+
+
+def run_single_process(specs: list[NodeSpec], use_sim_time: bool, domain_id: int | None) -> int:
+    """All nodes in this process on one MultiThreadedExecutor."""
+    import rclpy
+    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+
+    import dopus_common.ros  # noqa: F401  (preloads dopus_msgs typesupport)
+
+    with tempfile.TemporaryDirectory(prefix="dopus-launch-") as tmp:
+        rclpy.init(domain_id=domain_id)
+        nodes = []
+        try:
+            executor = MultiThreadedExecutor()
+            for spec in specs:
+                node_cls = importlib.import_module(spec.module).NODE
+                node = node_cls(cli_args=ros_args(spec, use_sim_time, Path(tmp)))
+                nodes.append(node)
+                executor.add_node(node)
+                print(f"[launch] started {spec.name} in-process", flush=True)
+            executor.spin()
+        except (KeyboardInterrupt, ExternalShutdownException):
+            print("[launch] shutdown requested; stopping all nodes", flush=True)
+        finally:
+            for node in nodes:
+                node.destroy_node()
+            rclpy.try_shutdown()
+    return 0
+
+
+def launch(path: Path, single_process: bool = False, domain_id: int | None = None) -> int:
+    specs, use_sim_time = load_launch_file(path)
+    if single_process:
+        return run_single_process(specs, use_sim_time, domain_id)
+    return ProcessLauncher(specs, use_sim_time, domain_id).run()

@@ -1,0 +1,46 @@
+"""Topic, service and action names of the DopUS graph: the one place they are spelled.
+
+QoS per topic (profiles in ``dopus_common.ros.qos``):
+
+| name | type | QoS | why |
+| --- | --- | --- | --- |
+| /clock | rosgraph_msgs/Clock | CLOCK (best effort, depth 1) | the newest time is all that matters |
+| /sim/screen | sensor_msgs/Image bgr8 | FRAMES (reliable, depth 2) | every frame should reach the pipeline; a shallow queue bounds latency |
+| /sim/label | sensor_msgs/Image mono8 | FRAMES | evaluation only, matched to the screen by stamp |
+| /perception/duplex | dopus_msgs/DuplexFrame | FRAMES | |
+| /perception/mask | sensor_msgs/Image mono8 | FRAMES | for viewers and compounding |
+| /perception/segmentation | dopus_msgs/SegmentationResult | FRAMES | |
+| /perception/tracks | dopus_msgs/DopplerTracks | FRAMES | |
+| /perception/quality | dopus_msgs/QualityStatus | FRAMES | the re-identification loop acts on each decision |
+| /control/reid_state | dopus_msgs/ReidState | STATE (reliable, transient local, depth 1) | late joiners see the current state |
+| /robot/joint_states | sensor_msgs/JointState | STREAM (best effort, depth 5) | high-rate telemetry |
+| /robot/probe_pose | geometry_msgs/PoseStamped | STREAM | the newest pose is what the grabber needs |
+| /robot/contact_wrench | geometry_msgs/WrenchStamped | STREAM | |
+| /robot/sweep_state | dopus_msgs/SweepState | STATE | |
+| /robot/estop | std_msgs/Bool | EVENTS (reliable, depth 10) | a stop must never be lost |
+| /robot/command_heartbeat | std_msgs/Header | EVENTS | watchdog input |
+| /diagnostics | diagnostic_msgs/DiagnosticArray | EVENTS | |
+"""
+
+CLOCK = "/clock"
+SCREEN = "/sim/screen"
+LABEL = "/sim/label"
+DUPLEX = "/perception/duplex"
+MASK = "/perception/mask"
+SEGMENTATION = "/perception/segmentation"
+TRACKS = "/perception/tracks"
+QUALITY = "/perception/quality"
+REID_STATE = "/control/reid_state"
+JOINT_STATES = "/robot/joint_states"
+PROBE_POSE = "/robot/probe_pose"
+CONTACT_WRENCH = "/robot/contact_wrench"
+SWEEP_STATE = "/robot/sweep_state"
+ESTOP = "/robot/estop"
+HEARTBEAT = "/robot/command_heartbeat"
+DIAGNOSTICS = "/diagnostics"
+VESSEL_CLOUD = "/compounding/vessel_cloud"
+
+# services and actions
+START_SWEEP = "/robot/start_sweep"
+PAUSE_SWEEP = "/robot/pause_sweep"
+FAN_MOTION = "/robot/fan_motion"

@@ -1,0 +1,1 @@
+"""DopUS control: re-identification state machine, robot (PyBullet + Pinocchio) and their nodes."""

@@ -1,0 +1,88 @@
+"""Configuration of the simulated robot (``RobotSim``) and its node: one flat, validated dataclass."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from dopus_common.config import param
+
+
+@dataclass
+class RobotConfig:
+    """Parameters of the robot simulation, its controllers, sweeps, fan motions and safety."""
+
+    # world
+    volunteer: int = param(-1, "dopus_sim volunteer id whose arm is scanned (-1 = placeholder cylinder arm)",
+                           lo=-1)
+    base_xyz: list = param([0.35, -0.55, 0.0], "robot base position in the world (m)")
+    base_yaw_deg: float = param(90.0, "robot base yaw about world z (deg)", lo=-180.0, hi=180.0)
+    control_rate_hz: float = param(1000.0, "control and physics rate (Hz of simulated time)", lo=500.0, hi=4000.0)
+    dynamics_rate_hz: float = param(200.0, "rate of the Cartesian inertia / nullspace projector update (Hz)",
+                                    lo=50.0, hi=4000.0)
+    tissue_stiffness_n_m: float = param(300.0, "lumped normal stiffness of the arm's soft tissue (N/m)",
+                                        lo=50.0, hi=2000.0)
+    tissue_damping_ns_m: float = param(3.0, "tissue damping (N s/m)", lo=0.0, hi=100.0)
+    skin_friction: float = param(0.1, "probe-skin (gel) friction coefficient", lo=0.0, hi=1.0)
+    force_noise_n: float = param(0.0, "standard deviation of noise added to the measured wrench (N)", lo=0.0, hi=1.0)
+    seed: int = param(0, "seed of the measurement noise", lo=0)
+    # impedance control (paper Eq. 3, Sec. V-A)
+    force_desired_n: float = param(1.0, "desired force along the probe centreline (N)", lo=0.0, hi=8.0)
+    stiffness_axial_n_m: float = param(200.0, "stiffness along the probe centreline (N/m)", lo=10.0, hi=5000.0)
+    stiffness_lateral_n_m: float = param(2000.0, "stiffness across the centreline (N/m)", lo=10.0, hi=5000.0)
+    stiffness_rot_nm_rad: float = param(150.0, "rotational stiffness (N m/rad)", lo=1.0, hi=500.0)
+    damping_ratio: float = param(1.0, "damping ratio of every Cartesian axis", lo=0.1, hi=3.0)
+    nullspace_stiffness: float = param(10.0, "posture (nullspace) stiffness (N m/rad)", lo=0.0, hi=200.0)
+    nullspace_damping: float = param(3.0, "posture (nullspace) damping (N m s/rad)", lo=0.0, hi=50.0)
+    force_gain_m_ns: float = param(0.03, "force loop: set-point depth rate per N of force error (m/(N s))",
+                                   lo=0.0, hi=1.0)
+    tissue_stiffness_guess_n_m: float = param(300.0, "initial indentation = desired force / this (N/m)",
+                                              lo=50.0, hi=5000.0)
+    # position control (re-identification, holds, lift-off)
+    position_stiffness_n_m: float = param(2000.0, "position-control stiffness, every axis (N/m)", lo=100.0, hi=5000.0)
+    position_stiffness_rot_nm_rad: float = param(150.0, "position-control rotational stiffness (N m/rad)",
+                                                 lo=1.0, hi=500.0)
+    mode_ramp_s: float = param(0.2, "blend time of a control-mode switch (s)", lo=0.0, hi=2.0)
+    # sweep
+    sweep_start: list = param([0.30, 0.0, 0.08], "default sweep start point near the skin (world, m)")
+    sweep_end: list = param([0.40, 0.0, 0.08], "default sweep end point near the skin (world, m)")
+    sweep_speed_mm_s: float = param(10.0, "sweep speed along the skin (mm/s)", lo=0.1, hi=50.0)
+    sweep_max_speed_mm_s: float = param(30.0, "fastest sweep speed a request may ask for (mm/s)", lo=0.1, hi=100.0)
+    sweep_accel_mm_s2: float = param(50.0, "sweep acceleration and braking (mm/s^2)", lo=1.0, hi=1000.0)
+    sweep_max_length_mm: float = param(400.0, "longest sweep accepted (mm)", lo=1.0, hi=1000.0)
+    skin_tolerance_mm: float = param(20.0, "start/end points farther than this from the skin are refused (mm)",
+                                     lo=0.1, hi=200.0)
+    approach_height_mm: float = param(10.0, "start above the skin by this much, then approach (mm)", lo=0.0, hi=100.0)
+    approach_speed_mm_s: float = param(10.0, "approach speed towards the skin (mm/s)", lo=0.5, hi=50.0)
+    contact_settle_s: float = param(0.2, "force within tolerance this long before the sweep moves (s)",
+                                    lo=0.0, hi=5.0)
+    contact_tolerance_n: float = param(0.1, "force tolerance for a settled contact (N)", lo=0.01, hi=2.0)
+    transfer_speed_mm_s: float = param(50.0, "free-space move speed between sweeps (mm/s)", lo=1.0, hi=250.0)
+    # fan motion
+    fan_max_angle_deg: float = param(20.0, "largest fan goal accepted, relative to the nominal (deg)", lo=0.0,
+                                     hi=45.0)
+    fan_speed_deg_s: float = param(30.0, "default peak fan speed (deg/s)", lo=0.5, hi=120.0)
+    fan_max_speed_deg_s: float = param(90.0, "fastest fan speed a goal may ask for (deg/s)", lo=0.5, hi=180.0)
+    fan_tolerance_deg: float = param(0.5, "fan goal reached when within this (deg)", lo=0.01, hi=5.0)
+    fan_hold_s: float = param(0.05, "time within tolerance before a fan goal succeeds (s)", lo=0.0, hi=2.0)
+    fan_timeout_s: float = param(3.0, "fan goal aborted when not reached this long after its motion (s)",
+                                 lo=0.1, hi=60.0)
+    # safety
+    force_limit_n: float = param(10.0, "contact force that stops the sweep and lifts the probe off (N)",
+                                 lo=0.5, hi=50.0)
+    lift_off_mm: float = param(30.0, "lift-off distance along the skin normal after a force stop (mm)",
+                               lo=1.0, hi=200.0)
+    lift_speed_mm_s: float = param(40.0, "lift-off speed (mm/s)", lo=1.0, hi=250.0)
+    watchdog_timeout_s: float = param(0.5, "hold in position control when a heartbeat is older than this (s)",
+                                      lo=0.01, hi=60.0)
+    watchdog_channels: list = param(["command", "perception"],
+                                    "heartbeat channels the watchdog checks once each has been heard")
+    joint_margin_deg: float = param(3.0, "joints kept this far inside their position limits (deg)", lo=0.0, hi=20.0)
+    joint_speed_fraction: float = param(0.9, "joint speeds kept below this fraction of the datasheet's",
+                                        lo=0.1, hi=1.0)
+    joint_brake_acc: float = param(5.0, "joint braking acceleration used near a position limit (rad/s^2)",
+                                   lo=0.1, hi=100.0)
+    # node
+    realtime: bool = param(False, "node: run at real time instead of as fast as possible")
+    publish_rate_hz: float = param(100.0, "node: telemetry rate (Hz of simulated time)", lo=1.0, hi=1000.0)
+    step_chunk_s: float = param(0.01, "node: simulated time advanced per timer callback (s)", lo=0.001, hi=0.1)
+    start_on_launch: bool = param(False, "node: start the configured sweep right away")

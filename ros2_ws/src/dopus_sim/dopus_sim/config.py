@@ -1,0 +1,66 @@
+"""Configuration of the duplex ultrasound renderer (one flat schema, see dopus_common.config)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from dopus_common.config import param, validate
+
+
+@dataclass
+class RenderConfig:
+    """Probe, B-mode, colour-Doppler and contact settings of the simulated scanner."""
+
+    grid_width: int = param(256, "internal image grid, lateral samples (resized to the 497 px pane)",
+                            lo=64, hi=1024)
+    grid_height: int = param(320, "internal image grid, axial samples (resized to the 733 px pane)",
+                             lo=64, hi=1536)
+    frequency_mhz: float = param(8.4, "imaging frequency (THI) in MHz", lo=1.0, hi=20.0)
+    focus_mm: float = param(20.0, "transmit focus depth (mm)", lo=2.0, hi=45.0)
+    lateral_psf_mm: float = param(0.22, "lateral PSF sigma at the focus (mm)", lo=0.05, hi=2.0)
+    axial_psf_mm: float = param(0.13, "axial PSF sigma (mm)", lo=0.05, hi=1.0)
+    rayleigh_range_mm: float = param(9.0, "depth over which the beam widens by sqrt(2) from the focus (mm)",
+                                     lo=1.0, hi=100.0)
+    gain_db: float = param(0.0, "B-mode overall gain (dB)", lo=-30.0, hi=30.0)
+    dynamic_range_db: float = param(75.0, "B-mode display dynamic range (dB)", lo=20.0, hi=120.0)
+    noise_db: float = param(-42.0, "electronic noise at the deepest row relative to muscle echo (dB)",
+                            lo=-120.0, hi=0.0)
+    gel_mm: float = param(2.5, "largest probe-skin gap still coupled by gel (mm)", lo=0.0, hi=20.0)
+    contact_force_min_n: float = param(0.15, "below this contact force there is no image (N)", lo=0.0, hi=10.0)
+    contact_force_full_n: float = param(0.4, "from this contact force on the coupling is full (N)",
+                                        lo=0.01, hi=20.0)
+    probe_elevation_mm: float = param(10.0, "elevational length of the probe face, for contact pressure (mm)",
+                                      lo=1.0, hi=50.0)
+    colour_box_left_mm: float = param(-20.0, "colour box left edge, lateral from the image centre (mm)",
+                                      lo=-25.65, hi=25.65)
+    colour_box_right_mm: float = param(20.0, "colour box right edge, lateral from the image centre (mm)",
+                                       lo=-25.65, hi=25.65)
+    colour_box_top_mm: float = param(1.0, "colour box top edge, depth (mm)", lo=0.0, hi=45.0)
+    colour_box_bottom_mm: float = param(30.0, "colour box bottom edge, depth (mm)", lo=0.0, hi=45.0)
+    velocity_scale_cm_s: float = param(15.0, "colour velocity scale = Nyquist velocity (cm/s)", lo=1.0, hi=200.0)
+    wall_filter_cm_s: float = param(1.2, "wall (clutter) filter cut-off velocity (cm/s)", lo=0.05, hi=50.0)
+    colour_gain_db: float = param(0.0, "colour gain (dB); high gain blooms colour past the walls",
+                                  lo=-30.0, hi=30.0)
+    colour_resolution_mm: float = param(0.3, "colour-flow spatial resolution, Gaussian sigma (mm)",
+                                        lo=0.05, hi=3.0)
+    doppler_ensemble: int = param(10, "pulses per colour line (estimator variance ~ 1/ensemble)", lo=2, hi=64)
+    clutter_db: float = param(45.0, "tissue clutter above blood echo before the wall filter (dB)",
+                              lo=0.0, hi=100.0)
+    flash_speed_mm_s: float = param(35.0, "probe speed across the beam at which motion flash appears (mm/s)",
+                                    lo=1.0, hi=1000.0)
+    invert_colour: bool = param(False, "swap red/blue (default: red = flow towards the probe)")
+    chrome: bool = param(True, "draw the scanner's UI chrome around the panes")
+
+
+def check_render_config(cfg: RenderConfig) -> RenderConfig:
+    """Field ranges plus the cross-field rules (colour box ordered, force thresholds ordered)."""
+    from dopus_common.config import ConfigError
+
+    validate(cfg)
+    if cfg.colour_box_left_mm >= cfg.colour_box_right_mm:
+        raise ConfigError("colour_box_left_mm must be < colour_box_right_mm")
+    if cfg.colour_box_top_mm >= cfg.colour_box_bottom_mm:
+        raise ConfigError("colour_box_top_mm must be < colour_box_bottom_mm")
+    if cfg.contact_force_min_n >= cfg.contact_force_full_n:
+        raise ConfigError("contact_force_min_n must be < contact_force_full_n")
+    return cfg

@@ -1,0 +1,162 @@
+"""Colour-flow Doppler inside the colour box.
+
+Per pixel the scanner estimates the mean axial velocity of the echoes (autocorrelation estimator):
+
+- Blood: inside each lumen the speed follows a near-parabolic profile ``V(t)·(1 - rho^n)`` (arteries:
+  triphasic ``V(t)``, pulse-wave delayed along the tree; veins: steady, towards the heart, stopping as
+  the lumen collapses). Only the axial component ``v·cos θ`` is seen, θ between the beam and the flow.
+- Wall filter: a high-pass on slow time, ``H(v) = (v/v_c)^8 / (1 + (v/v_c)^8)``, removes slow echoes.
+- Power is blurred by the colour resolution; a pixel is coloured where the power times the colour
+  gain passes the display threshold, so at high gain colour blooms past the walls and thermal noise
+  speckles the box with colour.
+- Estimator noise shrinks with ensemble length and SNR; the estimate wraps at the Nyquist velocity
+  (the velocity scale): aliasing.
+- Flash: when the probe moves, tissue clutter (``clutter_db`` above blood) moves too. Axial tissue
+  motion leaks through the wall filter and motion across the beam decorrelates the clutter; both give
+  colour over echogenic tissue.
+
+The result is a colour code per pixel: 0 = no colour, else 128 + round(127 · v / v_Nyquist).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from dopus_sim.anatomy import ARTERY, Volunteer
+from dopus_sim.config import RenderConfig
+from dopus_sim.vessels import Grid, VesselCut, vein_collapse  # noqa: F401  (re-exported for tests)
+
+DISPLAY_K = 10.0           # lumen-centre power above the display threshold at 0 dB colour gain
+NOISE_POWER = 0.004        # thermal Doppler noise power (blood-power units) at 0 dB colour gain
+PROFILE_N = {ARTERY: 2.4, "vein": 2.0}
+
+
+@dataclass(frozen=True)
+class ProbeMotion:
+    """Probe velocity in the world frame: linear (m/s) and angular (rad/s)."""
+
+    linear_m_s: np.ndarray
+    angular_rad_s: np.ndarray
+
+    @classmethod
+    def still(cls) -> ProbeMotion:
+        return cls(np.zeros(3), np.zeros(3))
+
+
+def wall_filter(v: np.ndarray, cutoff: float) -> np.ndarray:
+    """Power transfer of the clutter filter at axial velocity v (same units as ``cutoff``)."""
+    r = (v / cutoff) ** 8
+    return r / (1.0 + r)
+
+
+def colour_box(cfg: RenderConfig, grid: Grid) -> tuple[slice, slice]:
+    """Rows and columns of the colour box on a grid."""
+    cols = np.nonzero((grid.u_mm >= cfg.colour_box_left_mm) & (grid.u_mm <= cfg.colour_box_right_mm))[0]
+    rows = np.nonzero((grid.s_mm >= cfg.colour_box_top_mm) & (grid.s_mm <= cfg.colour_box_bottom_mm))[0]
+    return slice(int(rows[0]), int(rows[-1]) + 1), slice(int(cols[0]), int(cols[-1]) + 1)
+
+
+def flow_maps(vol: Volunteer, cuts: list[VesselCut], beam: np.ndarray, time_s: float, shape: tuple[int, int]
+              ) -> tuple[np.ndarray, np.ndarray]:
+    """Blood presence (0/1) and axial velocity towards the probe (cm/s) on the grid, from the vessel cuts."""
+    blood = np.zeros(shape, dtype=np.float32)
+    vel = np.zeros(shape, dtype=np.float32)
+    for cut in cuts:
+        speed = vol.centre_velocity_cm_s(cut.vessel, time_s, cut.arc_mm)
+        if cut.vessel.kind != ARTERY:
+            speed *= float(np.clip((cut.collapse - 0.1) / 0.2, 0.0, 1.0))
+        towards = -cut.vessel.flow_sign * float(np.dot(cut.tangent, beam))
+        lumen = cut.rho < 1.0
+        profile = 1.0 - np.minimum(cut.rho, 1.0) ** PROFILE_N[cut.vessel.kind]
+        v = (speed * towards) * profile
+        region_b, region_v = blood[cut.rows, cut.cols], vel[cut.rows, cut.cols]
+        region_b[lumen] = 1.0
+        region_v[lumen] = v[lumen]
+    return blood, vel
+
+
+def _clutter_velocity(pts: np.ndarray, origin_mm: np.ndarray, beam: np.ndarray, motion: ProbeMotion
+                      ) -> tuple[np.ndarray, np.ndarray]:
+    """Tissue velocity relative to the probe: towards-probe component (cm/s) and across-beam speed (mm/s)."""
+    r = (pts - origin_mm.astype(np.float32)) * np.float32(1e-3)             # m
+    w = motion.angular_rad_s.astype(np.float32)
+    v = motion.linear_m_s.astype(np.float32) + np.cross(w, r)              # probe point velocity, m/s
+    towards = v @ beam.astype(np.float32)                                  # probe moving in: tissue approaches
+    across = np.linalg.norm(v - towards[..., None] * beam.astype(np.float32), axis=-1)
+    return towards * np.float32(100.0), across * np.float32(1000.0)
+
+
+def wrap(v: np.ndarray, nyquist: float) -> np.ndarray:
+    """Alias velocities into [-nyquist, nyquist)."""
+    return np.mod(v + nyquist, 2.0 * nyquist) - nyquist
+
+
+def colour_flow(vol: Volunteer, cfg: RenderConfig, cuts: list[VesselCut], pts: np.ndarray,
+                box: tuple[slice, slice], beam: np.ndarray, origin_mm: np.ndarray, time_s: float,
+                gain_amp: np.ndarray, tissue_echo: np.ndarray, motion: ProbeMotion,
+                rng: np.random.Generator, ds_du_mm: tuple[float, float]) -> np.ndarray:
+    """Colour code (H, W) uint8 over the grid: 0 outside colour, else 128 + 127·v/v_N (rounded)."""
+    shape = pts.shape[:2]
+    code = np.zeros(shape, dtype=np.uint8)
+    rows, cols = box
+    blood, vel = flow_maps(vol, cuts, beam, time_s, shape)
+    blood, vel = blood[rows, cols], vel[rows, cols]
+    g2 = gain_amp[rows, cols] ** 2
+    vn, vc = cfg.velocity_scale_cm_s, cfg.wall_filter_cm_s
+    power = blood * g2 * wall_filter(vel, vc)
+    sig = (cfg.colour_resolution_mm / ds_du_mm[0], cfg.colour_resolution_mm / ds_du_mm[1])
+    p_s = cv2.GaussianBlur(power, (0, 0), sigmaX=sig[1], sigmaY=sig[0])
+    pv_s = cv2.GaussianBlur(power * vel, (0, 0), sigmaX=sig[1], sigmaY=sig[0])
+    v_est = pv_s / np.maximum(p_s, 1e-9)
+    flash_p, flash_v = _flash(cfg, pts[rows, cols], origin_mm, beam, motion, tissue_echo[rows, cols] * g2)
+    k = DISPLAY_K * 10.0 ** (cfg.colour_gain_db / 10.0)
+    noise = rng.exponential(1.0, size=p_s.shape).astype(np.float32) * np.float32(NOISE_POWER)
+    total = p_s + flash_p
+    snr = total / NOISE_POWER
+    sigma_v = vn * (0.3 + 0.5 / np.sqrt(np.maximum(snr, 1e-3))) / np.sqrt(cfg.doppler_ensemble)
+    mean_v = np.where(flash_p > p_s, flash_v, v_est)
+    v_hat = wrap(mean_v + sigma_v * rng.standard_normal(p_s.shape).astype(np.float32), vn)
+    signal = (total * k > 1.0) & (np.abs(v_hat) >= 0.3 * vc)
+    noisy = (noise * k > 1.0) & ~signal
+    v_noise = rng.uniform(-vn, vn, size=p_s.shape).astype(np.float32)
+    v_out = np.where(noisy, v_noise, v_hat)
+    show = (signal | noisy) & (gain_amp[rows, cols] > 0)
+    c = np.clip(np.rint(v_out / vn * 127.0), -127, 127).astype(np.int16)
+    if cfg.invert_colour:
+        c = -c
+    code[rows, cols] = np.where(show, c + 128, 0).astype(np.uint8)
+    return code
+
+
+def _flash(cfg: RenderConfig, pts: np.ndarray, origin_mm: np.ndarray, beam: np.ndarray, motion: ProbeMotion,
+           echo: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Residual clutter power (blood units) and its velocity where the probe moves."""
+    if not (np.any(motion.linear_m_s) or np.any(motion.angular_rad_s)):
+        return np.zeros_like(echo), np.zeros_like(echo)
+    towards, across = _clutter_velocity(pts, origin_mm, beam, motion)
+    clutter = 10.0 ** (cfg.clutter_db / 10.0)
+    leak = clutter * wall_filter(towards, cfg.wall_filter_cm_s) + (across / cfg.flash_speed_mm_s) ** 2
+    smooth = cv2.GaussianBlur(echo.astype(np.float32), (0, 0), sigmaX=3.0)
+    return (leak * smooth / DISPLAY_K).astype(np.float32), towards.astype(np.float32)
+
+
+def colour_lut() -> np.ndarray:
+    """BGR colour of each code 0..255 (0 unused): red/yellow towards the probe, blue/cyan away.
+
+    Every colour has saturation 255 and value >= 80 in OpenCV's HSV, so a threshold S >= 100, V >= 20
+    finds exactly the coloured pixels.
+    """
+    lut = np.zeros((256, 3), dtype=np.uint8)
+    f = (np.arange(256) - 128) / 127.0
+    mag = np.minimum(np.abs(f), 1.0)
+    main = np.clip(80 + 175 * np.minimum(1.0, mag * 1.6), 0, 255)
+    hi = np.clip(220 * np.maximum(0.0, mag - 0.55) / 0.45, 0, 255)
+    towards = f >= 0
+    lut[:, 2] = np.where(towards, main, 0)   # R
+    lut[:, 0] = np.where(towards, 0, main)   # B
+    lut[:, 1] = hi                           # G: yellow / cyan near the Nyquist limit
+    lut[0] = 0
+    return lut

@@ -1,0 +1,164 @@
+"""Acoustic properties of the arm's tissue at undeformed world points (vessels are added by the renderer).
+
+For every pixel's tissue point: the diffuse backscatter intensity (echogenicity), the attenuation in
+dB/(cm·MHz), and the amplitude of coherent (specular) reflection from interfaces — the skin entry, the
+deep fascia, intermuscular septa, fat septa and the bone cortex. A specular echo is strongest when the
+beam meets the interface along its normal and falls off as ``exp(-(angle/width)²)``.
+
+The arm's section parameters are linearised in x about the image's mean x (they change by well under
+0.1 mm per mm along the arm, the plane spans at most a few mm of x).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from dopus_sim.anatomy import TEXTURE_SHAPE, TEXTURE_SPACING_MM, Volunteer
+
+ALPHA_DB_CM_MHZ = {"gel": 0.02, "skin": 1.5, "fat": 0.6, "muscle": 1.1, "blood": 0.18, "bone": 20.0}
+ALPHA_TGC = 0.85          # attenuation the TGC compensates
+FASCIA_MM = 0.18          # half-thickness (Gaussian sigma) of fascia and septa lines
+CORTEX_MM = 0.6
+
+
+@dataclass
+class TissueMaps:
+    echo: np.ndarray          # (H, W) diffuse backscatter intensity (muscle ~ 1)
+    alpha: np.ndarray         # (H, W) attenuation dB/(cm·MHz)
+    specular: np.ndarray      # (H, W) coherent reflection amplitude
+
+
+def _linear(vol: Volunteer, table: np.ndarray, x0: float) -> tuple[float, float]:
+    v0 = float(np.interp(x0, vol.xs_mm, table))
+    v1 = float(np.interp(x0 + 2.0, vol.xs_mm, table) - np.interp(x0 - 2.0, vol.xs_mm, table)) / 4.0
+    return v0, v1
+
+
+def specular_lobe(cos_inc: np.ndarray, width_deg: float) -> np.ndarray:
+    """exp(-(θ/width)²) with θ the incidence angle, via 1 - cos θ ≈ θ²/2."""
+    w = np.radians(width_deg)
+    return np.exp(-2.0 * (1.0 - cos_inc) / (w * w))
+
+
+def sample_texture(vol: Volunteer, pts: np.ndarray) -> np.ndarray:
+    """Trilinear sample of the volunteer's slowly varying echogenicity field at points (..., 3) mm."""
+    nx, ny, nz = TEXTURE_SHAPE
+    g = pts / np.asarray(TEXTURE_SPACING_MM, dtype=np.float32)
+    return trilinear(vol.texture_field[:, None], g, (nx, ny, nz))[..., 0]
+
+
+def trilinear(field: np.ndarray, g: np.ndarray, shape: tuple[int, int, int]) -> np.ndarray:
+    """Periodic trilinear interpolation of a flattened (nx·ny·nz, C) lattice at lattice coordinates g (..., 3)."""
+    nx, ny, nz = shape
+    f = np.floor(g)
+    w = (g - f).astype(np.float32)
+    i = f.astype(np.int64)
+    ix0, iy0, iz0 = i[..., 0] & (nx - 1), i[..., 1] & (ny - 1), i[..., 2] & (nz - 1)
+    ix1, iy1, iz1 = (ix0 + 1) & (nx - 1), (iy0 + 1) & (ny - 1), (iz0 + 1) & (nz - 1)
+    ax0, ax1 = ix0 * (ny * nz), ix1 * (ny * nz)
+    by0, by1 = iy0 * nz, iy1 * nz
+    wx, wy, wz = w[..., 0:1], w[..., 1:2], w[..., 2:3]
+    c00 = field[ax0 + by0 + iz0] * (1 - wz) + field[ax0 + by0 + iz1] * wz
+    c01 = field[ax0 + by1 + iz0] * (1 - wz) + field[ax0 + by1 + iz1] * wz
+    c10 = field[ax1 + by0 + iz0] * (1 - wz) + field[ax1 + by0 + iz1] * wz
+    c11 = field[ax1 + by1 + iz0] * (1 - wz) + field[ax1 + by1 + iz1] * wz
+    return (c00 * (1 - wy) + c01 * wy) * (1 - wx) + (c10 * (1 - wy) + c11 * wy) * wx
+
+
+def _texture_map(vol: Volunteer, pts: np.ndarray) -> np.ndarray:
+    """Texture at 1/4 resolution, resized back (it varies over millimetres)."""
+    h, w = pts.shape[:2]
+    small = np.ascontiguousarray(pts[2::4, 2::4])
+    tex = sample_texture(vol, small).astype(np.float32)
+    return cv2.resize(tex, (w, h), interpolation=cv2.INTER_LINEAR)
+
+
+def tissue_maps(vol: Volunteer, pts: np.ndarray, inside: np.ndarray, beam: np.ndarray) -> TissueMaps:
+    """Echogenicity, attenuation and specular amplitude of the tissue at points (H, W, 3) mm."""
+    x, y, z = pts[..., 0], pts[..., 1], pts[..., 2]
+    x0 = float(np.mean(x[:, :: max(1, x.shape[1] // 16)]))
+    a0, a1 = _linear(vol, vol.a_mm, x0)
+    b0, b1 = _linear(vol, vol.b_mm, x0)
+    dx = x - np.float32(x0)
+    a = a0 + a1 * dx
+    b = b0 + b1 * dx
+    dz = z - b
+    ya, zb = y / a, dz / b
+    rho = np.maximum(np.sqrt(ya * ya + zb * zb), 1e-3)
+    r = np.sqrt(y * y + dz * dz)
+    d_skin = r * (1.0 / rho - 1.0)
+    eta = ya / rho
+    fat = vol.fat_thickness_mm(x0, eta).astype(np.float32)
+    fascia = vol.skin_mm + fat
+    tex = _texture_map(vol, pts)
+    in_skin = d_skin < vol.skin_mm
+    in_fat = ~in_skin & (d_skin < fascia)
+    echo = np.where(in_skin, vol.echo_skin * tex, np.where(in_fat, vol.echo_fat * tex * tex,
+                                                           vol.echo_muscle * tex))
+    alpha = np.where(in_skin, ALPHA_DB_CM_MHZ["skin"], np.where(in_fat, ALPHA_DB_CM_MHZ["fat"],
+                                                                ALPHA_DB_CM_MHZ["muscle"])).astype(np.float32)
+    spec = np.zeros_like(echo)
+    deepest = fascia.max() + max(float(np.interp(x0, vol.xs_mm, vol.septa_mm[1])), 0.0) + 1.0
+    deep = np.nonzero(np.min(d_skin, axis=1) > deepest)[0]
+    rs = slice(0, int(deep[0]) if len(deep) else d_skin.shape[0])
+    # outward normal of the nested ellipses (skin, fascia, septa) and its incidence cosine
+    ny, nz = ya[rs] / a[rs], zb[rs] / b[rs]
+    cos_inc = np.abs(ny * beam[1] + nz * beam[2]) / (np.sqrt(ny * ny + nz * nz) + 1e-9)
+    spec[rs] = _interfaces(vol, d_skin[rs], fascia[rs], x0, tex[rs], in_fat[rs]) * specular_lobe(
+        cos_inc, vol.specular_width_deg)
+    _bones(vol, y, z, x0, beam, echo, alpha, spec)
+    outside = ~inside | (rho > 1.0)
+    echo[outside] = 0.0
+    alpha[outside] = ALPHA_DB_CM_MHZ["gel"]
+    spec[outside] = 0.0
+    return TissueMaps(echo.astype(np.float32), alpha, spec.astype(np.float32))
+
+
+def _line(dist: np.ndarray, sigma: float = FASCIA_MM) -> np.ndarray:
+    return np.exp(-(dist / sigma) ** 2)
+
+
+def _interfaces(vol: Volunteer, d_skin: np.ndarray, fascia: np.ndarray, x0: float, tex: np.ndarray,
+                in_fat: np.ndarray) -> np.ndarray:
+    """Coherent reflection amplitude (before the angle lobe) of skin entry, fascia, septa and fat septa."""
+    refl = vol.fascia_reflectivity
+    amp = 1.6 * refl * _line(d_skin - 0.1, 0.12) + refl * _line(d_skin - fascia)
+    for depths, weight in zip(vol.septa_mm, (0.5, 0.4), strict=True):
+        sept = fascia + float(np.interp(x0, vol.xs_mm, depths))
+        amp = amp + weight * refl * np.clip(tex - 0.6, 0.0, None) * _line(d_skin - sept)
+    fat_septa = np.cos(2 * np.pi * (d_skin / 1.3 + 1.7 * tex)) ** 16
+    amp = amp + np.where(in_fat, 0.35 * refl * fat_septa * np.clip(tex - 0.8, 0.0, None), 0.0)
+    return amp
+
+
+def _bones(vol: Volunteer, y: np.ndarray, z: np.ndarray, x0: float, beam: np.ndarray, echo: np.ndarray,
+           alpha: np.ndarray, spec: np.ndarray) -> None:
+    """Bone cortex (bright, rough-specular), marrow and the acoustic shadow (high attenuation), in place."""
+    for bone in vol.bones:
+        sec = bone.section(x0)
+        if sec is None:
+            continue
+        cy, cz, ry, rz = sec
+        qy, qz = (y - cy) * (1.0 / ry), (z - cz) * (1.0 / rz)
+        rr2 = qy * qy + qz * qz
+        near = rr2 < 1.2
+        if not near.any():
+            continue
+        rws, cls = np.nonzero(near.any(axis=1))[0], np.nonzero(near.any(axis=0))[0]
+        box = (slice(rws[0], rws[-1] + 1), slice(cls[0], cls[-1] + 1))
+        qy, qz = qy[box], qz[box]
+        rr = np.sqrt(rr2[box])
+        inside = rr < 1.0
+        depth_in = (1.0 - rr) * min(ry, rz)
+        cortex = inside & (depth_in < CORTEX_MM)
+        ny, nz = qy / ry, qz / rz
+        cos_inc = np.abs(ny * beam[1] + nz * beam[2]) / (np.sqrt(ny * ny + nz * nz) + 1e-9)
+        surface = _line(depth_in - 0.15, 0.15) * (0.35 + 0.65 * specular_lobe(cos_inc, 25.0))
+        spec[box] += 4.0 * vol.fascia_reflectivity * np.where(rr < 1.05, surface, 0.0)
+        e, a = echo[box], alpha[box]
+        e[inside] = 2.0
+        e[cortex] = 12.0
+        a[inside] = ALPHA_DB_CM_MHZ["bone"]

@@ -1,0 +1,228 @@
+"""Where the image plane cuts the vessels: lumen coordinates, walls, flow direction, exact labels.
+
+A vessel crossing the plane is treated, near the crossing, as a straight tube through the exact
+crossing point of its centre-line with the tangent there (the centre-lines are smooth on the scale of
+a lumen, curvature error < 0.05 mm). Arteries are round with a pulsating radius; veins are ellipses
+whose axis along the compression direction shrinks as the contact pressure over them exceeds their
+collapse pressure. A vessel running nearly in the plane (longitudinal view) is evaluated segment by
+segment along its polyline instead.
+
+Per pixel the cut gives the normalised lumen coordinate ``rho`` (0 on the axis, 1 on the wall) and the
+cosine between the beam and the wall normal (for the specular wall echo).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from dopus_sim.anatomy import ARTERY, Volunteer, VesselPath
+from dopus_sim.probe import Contact, ImagePlane, depth_jacobian, image_depth
+
+WALL_MM = {ARTERY: 0.35, "vein": 0.15}
+IN_PLANE_SINE = 0.3          # below this |tangent · normal| the segment-wise evaluation is used
+BLOOM_MARGIN_MM = 1.2        # bounding boxes extend this far past the wall (colour blooming)
+
+
+@dataclass(frozen=True)
+class Grid:
+    """Pixel-centre positions of an image grid: lateral u (W,) and depth s (H,) in mm."""
+
+    u_mm: np.ndarray
+    s_mm: np.ndarray
+
+    @classmethod
+    def for_shape(cls, height: int, width: int, width_mm: float, depth_mm: float) -> Grid:
+        du, ds = width_mm / width, depth_mm / height
+        return cls((np.arange(width) + 0.5) * du - width_mm / 2, (np.arange(height) + 0.5) * ds)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return len(self.s_mm), len(self.u_mm)
+
+
+@dataclass
+class VesselCut:
+    """One vessel's cut by the image plane, on a bounding box of a grid."""
+
+    vessel: VesselPath
+    rows: slice
+    cols: slice
+    rho: np.ndarray            # (h, w) normalised lumen coordinate
+    wall_cos: np.ndarray       # (h, w) |cos| between the beam and the wall normal
+    tangent: np.ndarray        # unit, distal direction, at the crossing
+    arc_mm: float              # arc length of the crossing along the vessel
+    radii_mm: tuple[float, float]   # lumen semi-axes (compression direction, other)
+    centre_uv: tuple[float, float]  # (u, s) image position of the axis crossing, mm
+    area_mm2: float            # analytic area of the lumen's cut in the image (compression included)
+    collapse: float            # lumen height ratio (1 open, 0 flat); 1 for arteries
+
+    def doppler_angle_deg(self, beam: np.ndarray) -> float:
+        """Angle between the beam axis and the vessel axis, 0..90° (90° = perpendicular)."""
+        return float(np.degrees(np.arccos(min(1.0, abs(float(np.dot(self.tangent, beam)))))))
+
+
+def vein_collapse(pressure_kpa: float, collapse_kpa: float) -> float:
+    """Height ratio of a vein's lumen under an external pressure (1 open ... 0.05 flat)."""
+    return float(np.clip(1.0 - (pressure_kpa - collapse_kpa) / 2.0, 0.05, 1.0))
+
+
+def _crossings(vessel: VesselPath, plane: ImagePlane) -> list[int]:
+    e = (vessel.points_mm - plane.origin_mm) @ plane.elevation
+    return list(np.nonzero(np.sign(e[:-1]) * np.sign(e[1:]) <= 0)[0]) if len(e) > 1 else []
+
+
+def _crossing_point(vessel: VesselPath, plane: ImagePlane, k: int) -> tuple[np.ndarray, np.ndarray, float]:
+    p0, p1 = vessel.points_mm[k], vessel.points_mm[k + 1]
+    e0, e1 = (p0 - plane.origin_mm) @ plane.elevation, (p1 - plane.origin_mm) @ plane.elevation
+    f = 0.5 if e0 == e1 else float(np.clip(e0 / (e0 - e1), 0.0, 1.0))
+    c = p0 + f * (p1 - p0)
+    t = vessel.tangents[k] * (1 - f) + vessel.tangents[k + 1] * f
+    arc = float(vessel.arc_mm[k] * (1 - f) + vessel.arc_mm[k + 1] * f)
+    return c, t / np.linalg.norm(t), arc
+
+
+def _lumen_frame(t: np.ndarray, beam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    e1 = beam - np.dot(beam, t) * t
+    n = np.linalg.norm(e1)
+    e1 = e1 / n if n > 1e-6 else np.cross(t, [0.0, 1.0, 0.0]) / np.linalg.norm(np.cross(t, [0.0, 1.0, 0.0]))
+    return e1, np.cross(t, e1)
+
+
+def _cut_extent(c, t, e1, e2, r1, r2, plane: ImagePlane) -> tuple[float, float, float, float]:
+    """Bounding (u, t) extent in the plane of the tube's cut (undeformed), from 32 wall points."""
+    phi = np.linspace(0, 2 * np.pi, 32, endpoint=False)
+    ring = r1 * np.cos(phi)[:, None] * e1 + r2 * np.sin(phi)[:, None] * e2
+    tn = float(np.dot(t, plane.elevation))
+    lam = -(ring @ plane.elevation) / tn
+    pts = c + ring + lam[:, None] * t
+    u, d, _ = plane.to_plane(pts)
+    return u.min(), u.max(), d.min(), d.max()
+
+
+def _bbox(grid: Grid, u0: float, u1: float, s0: float, s1: float, margin: float) -> tuple[slice, slice]:
+    du = grid.u_mm[1] - grid.u_mm[0]
+    ds = grid.s_mm[1] - grid.s_mm[0]
+    c0 = int(np.floor((u0 - margin - grid.u_mm[0]) / du))
+    c1 = int(np.ceil((u1 + margin - grid.u_mm[0]) / du)) + 1
+    r0 = int(np.floor((s0 - margin - grid.s_mm[0]) / ds))
+    r1 = int(np.ceil((s1 + margin - grid.s_mm[0]) / ds)) + 1
+    h, w = grid.shape
+    return slice(max(r0, 0), min(r1, h)), slice(max(c0, 0), min(c1, w))
+
+
+PointsFn = Callable[[slice, slice], np.ndarray]
+
+
+def _column_state(contact: Contact, u: float) -> tuple[float, float]:
+    j = int(np.clip(np.searchsorted(contact.u_mm, u), 0, len(contact.u_mm) - 1))
+    gap = float(contact.gap_mm[j]) if np.isfinite(contact.gap_mm[j]) else 0.0
+    return gap, float(contact.indent_mm[j])
+
+
+def cut_vessel(volunteer: Volunteer, vessel: VesselPath, plane: ImagePlane, contact: Contact, grid: Grid,
+               points: PointsFn, time_s: float, margin_mm: float = BLOOM_MARGIN_MM) -> list[VesselCut]:
+    """All cuts of one vessel by the plane on ``grid``; ``points(rows, cols)`` gives tissue points (h, w, 3)."""
+    cuts = []
+    for k in _crossings(vessel, plane):
+        c, t, arc = _crossing_point(vessel, plane, k)
+        tn = abs(float(np.dot(t, plane.elevation)))
+        if tn < IN_PLANE_SINE:
+            cut = _cut_in_plane(volunteer, vessel, plane, contact, grid, points, time_s, k, margin_mm)
+        else:
+            cut = _cut_tube(volunteer, vessel, plane, contact, grid, points, time_s, c, t, arc, k, margin_mm)
+        if cut is not None:
+            cuts.append(cut)
+    return _dedupe(cuts)
+
+
+def _dedupe(cuts: list[VesselCut]) -> list[VesselCut]:
+    """Segment-wise (in-plane) cuts of the same vessel found from several crossings: keep one."""
+    seen, out = set(), []
+    for cut in cuts:
+        key = (cut.rows.start, cut.rows.stop, cut.cols.start, cut.cols.stop)
+        if key not in seen:
+            seen.add(key)
+            out.append(cut)
+    return out
+
+
+def _radii(volunteer: Volunteer, vessel: VesselPath, contact: Contact, time_s: float, k: int, arc: float,
+           u: float, s_depth: float) -> tuple[float, float, float]:
+    r = float(vessel.radius_mm[k]) * volunteer.radius_scale(vessel, time_s, arc)
+    if vessel.kind == ARTERY:
+        return r, r, 1.0
+    j = int(np.clip(np.searchsorted(contact.u_mm, u), 0, len(contact.u_mm) - 1))
+    p = float(contact.pressure_kpa[j]) * np.exp(-max(s_depth, 0.0) / (2.0 * volunteer.compression_depth_mm))
+    ratio = vein_collapse(p, vessel.collapse_kpa)
+    return r * ratio, r * (1.0 + 0.4 * (1.0 - ratio)), ratio
+
+
+def _cut_tube(volunteer, vessel, plane, contact, grid, points, time_s, c, t, arc, k, margin) -> VesselCut | None:
+    u_c, d_c, _ = plane.to_plane(c)
+    gap, indent = _column_state(contact, float(u_c))
+    skin = float(np.interp(u_c, contact.u_mm, np.where(np.isfinite(contact.skin_mm), contact.skin_mm, 0.0)))
+    lam = plane.compression_mm
+    r1, r2, ratio = _radii(volunteer, vessel, contact, time_s, k, arc, float(u_c), float(d_c - skin))
+    e1, e2 = _lumen_frame(t, plane.beam)
+    u0, u1, dd0, dd1 = _cut_extent(c, t, e1, e2, r1, r2, plane)
+    s0, s1 = image_depth(np.array([dd0 - skin, dd1 - skin]), gap, indent, lam)
+    rows, cols = _bbox(grid, u0, u1, s0, s1, margin)
+    if rows.stop <= rows.start or cols.stop <= cols.start:
+        return None
+    q = points(rows, cols) - c.astype(np.float32)
+    a1, a2 = q @ e1.astype(np.float32), q @ e2.astype(np.float32)
+    rho = np.sqrt((a1 / r1) ** 2 + (a2 / r2) ** 2)
+    radial = a1[..., None] * (e1 / r1**2).astype(np.float32) + a2[..., None] * (e2 / r2**2).astype(np.float32)
+    wall_cos = np.abs(radial @ plane.beam.astype(np.float32)) / (np.linalg.norm(radial, axis=-1) + 1e-9)
+    s_c = float(image_depth(d_c - skin, gap, indent, lam))
+    area = np.pi * r1 * r2 / abs(float(np.dot(t, plane.elevation)))
+    area /= depth_jacobian(s_c, gap, indent, lam)
+    return VesselCut(vessel, rows, cols, rho, wall_cos, t, arc, (r1, r2), (float(u_c), s_c), area, ratio)
+
+
+def _cut_in_plane(volunteer, vessel, plane, contact, grid, points, time_s, k, margin) -> VesselCut | None:
+    """Vessel nearly in the plane: distance to each nearby polyline segment, nearest wins."""
+    e = (vessel.points_mm - plane.origin_mm) @ plane.elevation
+    r_max = float(vessel.radius_mm.max()) * 1.5
+    near = np.nonzero(np.abs(e) <= r_max + 1.0)[0]
+    if len(near) < 2:
+        return None
+    u, d, _ = plane.to_plane(vessel.points_mm[near])
+    skin = float(np.nanmedian(np.where(np.isfinite(contact.skin_mm), contact.skin_mm, np.nan)))
+    rows, cols = _bbox(grid, u.min(), u.max(), d.min() - skin, d.max() - skin, r_max + margin + 0.5)
+    if rows.stop <= rows.start or cols.stop <= cols.start:
+        return None
+    pts = points(rows, cols)
+    best = np.full(pts.shape[:2], np.inf, dtype=np.float32)
+    wall_cos = np.zeros_like(best)
+    for i in near[:-1]:
+        if i + 1 not in near:
+            continue
+        p0, p1 = vessel.points_mm[i].astype(np.float32), vessel.points_mm[i + 1].astype(np.float32)
+        seg = p1 - p0
+        tau = np.clip(((pts - p0) @ seg) / float(seg @ seg), 0.0, 1.0)
+        q = pts - (p0 + tau[..., None] * seg)
+        r = float(vessel.radius_mm[i]) * volunteer.radius_scale(vessel, time_s, float(vessel.arc_mm[i]))
+        rho = np.linalg.norm(q, axis=-1) / r
+        closer = rho < best
+        best = np.where(closer, rho, best)
+        wc = np.abs(q @ plane.beam.astype(np.float32)) / (np.linalg.norm(q, axis=-1) + 1e-9)
+        wall_cos = np.where(closer, wc, wall_cos)
+    t = vessel.tangents[k]
+    r0 = float(vessel.radius_mm[k])
+    return VesselCut(vessel, rows, cols, best, wall_cos, t, float(vessel.arc_mm[k]), (r0, r0),
+                     (float(u.mean()), float(d.mean() - skin)), float("nan"), 1.0)
+
+
+def cut_all(volunteer: Volunteer, plane: ImagePlane, contact: Contact, grid: Grid, points: PointsFn,
+            time_s: float, kinds: tuple[str, ...] | None = None, margin_mm: float = BLOOM_MARGIN_MM
+            ) -> list[VesselCut]:
+    """Cuts of every vessel (optionally only some kinds) by the plane, on ``grid``."""
+    out = []
+    for vessel in volunteer.vessels.values():
+        if kinds is None or vessel.kind in kinds:
+            out.extend(cut_vessel(volunteer, vessel, plane, contact, grid, points, time_s, margin_mm))
+    return out

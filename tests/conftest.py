@@ -1,0 +1,92 @@
+"""Shared fixtures: each test gets its own rclpy context on its own ROS domain, so tests never hear each other."""
+
+from __future__ import annotations
+
+import itertools
+import os
+import threading
+import time
+from collections.abc import Callable
+
+import pytest
+
+os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+os.environ.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+
+import dopus_common.ros  # noqa: E402,F401  (preloads dopus_msgs typesupport)
+import rclpy  # noqa: E402
+from rclpy.executors import MultiThreadedExecutor  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+
+_domains = itertools.count()
+
+
+def next_domain_id() -> int:
+    """A ROS domain no other test of this session (or, very likely, of another session) uses."""
+    return 1 + (os.getpid() * 13 + next(_domains)) % 200
+
+
+@pytest.fixture
+def ros_domain_id() -> int:
+    return next_domain_id()
+
+
+@pytest.fixture
+def ros_context(ros_domain_id: int):
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=ros_domain_id)
+    yield context
+    context.try_shutdown()
+
+
+@pytest.fixture
+def executor(ros_context):
+    """A MultiThreadedExecutor spinning in a background thread for the whole test, as nodes run in production."""
+    ex = MultiThreadedExecutor(num_threads=4, context=ros_context)
+    thread = threading.Thread(target=ex.spin, daemon=True)
+    thread.start()
+    yield ex
+    ex.shutdown()
+    thread.join(timeout=5.0)
+
+
+@pytest.fixture
+def make_node(ros_context, executor):
+    """``make_node(NodeClass, **params)`` builds a node in the test's context and adds it to the executor."""
+    nodes = []
+
+    def _make(node_cls, **params):
+        overrides = [Parameter(name, value=value) for name, value in params.items()]
+        node = node_cls(context=ros_context, parameter_overrides=overrides)
+        executor.add_node(node)
+        nodes.append(node)
+        return node
+
+    yield _make
+    for node in nodes:
+        executor.remove_node(node)
+        node.destroy_node()
+
+
+def spin_until(executor, predicate: Callable[[], bool], timeout_s: float = 10.0) -> bool:
+    """Wait (the executor spins in its thread) until ``predicate()`` is true or ``timeout_s`` passes."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if predicate():
+            return True
+        time.sleep(0.01)
+    return predicate()
+
+
+@pytest.fixture(name="spin_until")
+def spin_until_fixture():
+    return spin_until
+
+
+def wait_future(future, timeout_s: float = 10.0):
+    """Wait for an rclpy future completed by the background executor; returns its result."""
+    deadline = time.monotonic() + timeout_s
+    while not future.done() and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert future.done(), "timed out waiting for a future"
+    return future.result()
