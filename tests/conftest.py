@@ -13,10 +13,11 @@ import pytest
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 os.environ.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
 
-import dopus_common.ros  # noqa: E402,F401  (preloads dopus_msgs typesupport)
 import rclpy  # noqa: E402
 from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
+
+import dopus_common.ros  # noqa: E402,F401  (preloads dopus_msgs typesupport)
 
 _domains = itertools.count()
 

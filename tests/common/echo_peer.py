@@ -9,16 +9,16 @@ from __future__ import annotations
 import sys
 import time
 
-import dopus_common.ros  # noqa: F401  (preloads dopus_msgs typesupport)
 import rclpy
-from dopus_common.ros import QOS_EVENTS
-from dopus_msgs.action import FanMotion
-from dopus_msgs.srv import StartSweep
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 
+import dopus_common.ros  # noqa: F401  (preloads dopus_msgs typesupport)
+from dopus_common.ros import QOS_EVENTS
+from dopus_msgs.action import FanMotion
+from dopus_msgs.srv import StartSweep
 from tests.common.msg_fill import message_types
 
 FAN_ACTION = "/rt/fan"

@@ -11,11 +11,11 @@ from pathlib import Path
 
 import pytest
 import rclpy
+from rclpy.action import ActionClient
+
 from dopus_common.ros import QOS_EVENTS
 from dopus_msgs.action import FanMotion
 from dopus_msgs.srv import StartSweep
-from rclpy.action import ActionClient
-
 from tests.common.echo_peer import FAN_ACTION, SWEEP_SERVICE, EchoPeer, in_topic, out_topic
 from tests.common.msg_fill import fill, message_types
 from tests.conftest import wait_future

@@ -62,10 +62,10 @@ def _version(module: str) -> str:
 def _check_msgs() -> str:
     try:
         import rclpy
-        from dopus_msgs.action import FanMotion  # noqa: F401
-        from dopus_msgs.msg import DuplexFrame
 
         import dopus_common.ros  # noqa: F401
+        from dopus_msgs.action import FanMotion  # noqa: F401
+        from dopus_msgs.msg import DuplexFrame
 
         context = rclpy.Context()
         rclpy.init(context=context)

@@ -51,6 +51,13 @@ def _package_dir(module: str) -> Path:
     return Path(next(iter(spec.submodule_search_locations))).parent
 
 
+def _module_exists(module: str) -> bool:
+    try:
+        return importlib.util.find_spec(module) is not None
+    except ModuleNotFoundError:
+        return False
+
+
 def _default_name(module: str) -> str:
     return module.rsplit(".", 1)[-1]
 
@@ -76,7 +83,7 @@ def _node_spec(entry: Any, base: Path, path: Path) -> NodeSpec:
     if not isinstance(entry, dict) or "module" not in entry:
         raise LaunchError(f"{path}: every node needs a 'module', got {entry!r}")
     module = str(entry["module"])
-    if importlib.util.find_spec(module) is None:
+    if not _module_exists(module):
         raise LaunchError(f"{path}: module '{module}' not found")
     name = str(entry.get("name") or _default_name(module))
     files = []

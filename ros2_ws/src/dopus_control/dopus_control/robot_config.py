@@ -53,9 +53,9 @@ class RobotConfig:
                                      lo=0.1, hi=200.0)
     approach_height_mm: float = param(10.0, "start above the skin by this much, then approach (mm)", lo=0.0, hi=100.0)
     approach_speed_mm_s: float = param(10.0, "approach speed towards the skin (mm/s)", lo=0.5, hi=50.0)
-    contact_settle_s: float = param(0.2, "force within tolerance this long before the sweep moves (s)",
+    contact_settle_s: float = param(0.3, "force within tolerance this long before the sweep moves (s)",
                                     lo=0.0, hi=5.0)
-    contact_tolerance_n: float = param(0.1, "force tolerance for a settled contact (N)", lo=0.01, hi=2.0)
+    contact_tolerance_n: float = param(0.05, "force tolerance for a settled contact (N)", lo=0.01, hi=2.0)
     transfer_speed_mm_s: float = param(50.0, "free-space move speed between sweeps (mm/s)", lo=1.0, hi=250.0)
     # fan motion
     fan_max_angle_deg: float = param(20.0, "largest fan goal accepted, relative to the nominal (deg)", lo=0.0,

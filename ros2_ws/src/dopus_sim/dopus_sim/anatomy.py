@@ -398,7 +398,7 @@ def _comitantes(vol: Volunteer, rng: np.random.Generator, art: VesselPath, base:
         foot = art.footprint_mm + np.stack([np.zeros(len(rv)), offset[:, 1]], axis=-1)
         out.append(_finish_path(f"{base}_v{k}", VEIN, pts, rv, foot, arc_start_mm=art.arc_start_mm,
                                 mean_velocity_cm_s=speed * rng.uniform(0.8, 1.2),
-                                collapse_kpa=rng.uniform(1.6, 2.6)))
+                                collapse_kpa=rng.uniform(2.8, 4.0)))
     return out
 
 
@@ -411,7 +411,7 @@ def _arteries(vol: Volunteer, rng: np.random.Generator, radial_depth: float, dia
     y_b = (eta0 + (eta1 - eta0) * smoothstep(xb / B)) * a_b + _sinusoids(rng, 2, (0.5, 1.5), (80, 160))(xb)
     d0 = rng.uniform(12.0, 16.0) + 3.0 * (fat_scale - 1.0)
     d1 = rng.uniform(8.0, 11.0) + 2.0 * (fat_scale - 1.0)
-    d_b = d0 + (d1 - d0) * smoothstep(xb / B) + _sinusoids(rng, 2, (0.6, 1.3), (70, 160))(xb)
+    d_b = d0 + (d1 - d0) * smoothstep(xb / B) + _sinusoids(rng, 2, (0.8, 1.6), (60, 140))(xb)
     r_b = 0.5 * diam["brachial"] * (1.06 - 0.08 * xb / B)
     pv_b = rng.uniform(70.0, 100.0)
     out = {"brachial_a": _path(vol, "brachial_a", ARTERY, xb, y_b, d_b, r_b, peak_velocity_cm_s=pv_b)}
@@ -430,7 +430,7 @@ def _arteries(vol: Volunteer, rng: np.random.Generator, radial_depth: float, dia
         d_mid = wrist_depth + deep_extra
         d = (d_b[-1] + (d_mid - d_b[-1]) * smoothstep(u / 0.3)
              + (wrist_depth - d_mid) * smoothstep((u - 0.3) / 0.7)
-             + ramp * _sinusoids(rng, 2, (0.5, 1.2), (60, 150))(xf))
+             + ramp * _sinusoids(rng, 2, (0.7, 1.4), (50, 130))(xf))
         r = 0.5 * diam[branch] * (1.1 - 0.1 * u)
         d = np.maximum(d, vol.skin_mm + r + 1.0)
         out[f"{branch}_a"] = _path(vol, f"{branch}_a", ARTERY, xf, y, d, r, arc_start_mm=arc_bif,
@@ -460,22 +460,22 @@ def _superficial_veins(vol: Volunteer, rng: np.random.Generator, arteries: dict[
     y = (0.55 + 0.25 * smoothstep((xs - E) / 80.0)) * a + _sinusoids(rng, 2, (0.5, 2.0), (60, 150))(xs)
     y = np.minimum(np.maximum(y, rad_y + 7.0), 0.88 * a)
     add("cephalic_v", xs, y, fat_depth(xs, y, rng.uniform(0.4, 0.6)), rng.uniform(1.2, 1.8),
-        rng.uniform(0.8, 1.3))
+        rng.uniform(2.0, 3.0))
     xs = np.arange(0.45 * E, L + 0.5, 1.0)
     a, _ = vol.semi_axes_mm(xs)
     y = -(0.6 + 0.05 * smoothstep((xs - E) / 80.0)) * a + _sinusoids(rng, 2, (0.5, 2.0), (60, 150))(xs)
     y = np.maximum(np.minimum(y, uln_y[xs.astype(int)] - 7.0), -0.88 * a)
     dive = 1.0 - smoothstep((xs - 0.45 * E) / (0.2 * E))
     depth = fat_depth(xs, y, 0.5) + dive * rng.uniform(6.0, 9.0)
-    add("basilic_v", xs, y, depth, rng.uniform(1.3, 2.0), rng.uniform(0.9, 1.4))
+    add("basilic_v", xs, y, depth, rng.uniform(1.3, 2.0), rng.uniform(2.0, 3.0))
     xs = np.arange(E + 10.0, 0.92 * L, 1.0)
     a, _ = vol.semi_axes_mm(xs)
     y = rng.uniform(-0.05, 0.05) * a + _sinusoids(rng, 2, (0.5, 1.5), (50, 120))(xs)
-    add("median_antebrachial_v", xs, y, fat_depth(xs, y, 0.5), rng.uniform(0.8, 1.2), rng.uniform(0.7, 1.1))
+    add("median_antebrachial_v", xs, y, fat_depth(xs, y, 0.5), rng.uniform(0.8, 1.2), rng.uniform(1.8, 2.8))
     xs = np.arange(E - 25.0, E + 20.0, 1.0)
     a, _ = vol.semi_axes_mm(xs)
     y = (-0.5 + 0.95 * (xs - xs[0]) / (xs[-1] - xs[0])) * a
-    add("median_cubital_v", xs, y, fat_depth(xs, y, 0.5), rng.uniform(1.1, 1.6), rng.uniform(0.8, 1.2))
+    add("median_cubital_v", xs, y, fat_depth(xs, y, 0.5), rng.uniform(1.1, 1.6), rng.uniform(1.8, 2.8))
     return out
 
 
@@ -503,7 +503,7 @@ def make_volunteer(volunteer_id: int) -> Volunteer:
         bifurcation_mm=elbow + rng.uniform(15.0, 30.0), heart_rate_bpm=hr,
         cardiac_phase0=rng.uniform(0, 1), pulse_wave_velocity_m_s=rng.uniform(7.0, 11.0), waveform=wave,
         distension=rng.uniform(0.03, 0.06), skin_mm=rng.uniform(1.2, 2.0), echo_skin=rng.uniform(2.5, 4.0),
-        echo_fat=rng.uniform(0.25, 0.45), echo_muscle=rng.uniform(0.7, 1.0),
+        echo_fat=rng.uniform(0.12, 0.22), echo_muscle=rng.uniform(0.7, 1.0),
         fascia_reflectivity=rng.uniform(6.0, 10.0), specular_width_deg=rng.uniform(10.0, 16.0),
         stiffness_n_per_mm=rng.uniform(0.3, 0.5), compression_depth_mm=rng.uniform(12.0, 20.0),
         fat_coeffs=(rng.uniform(-0.2, 0.2), rng.uniform(-0.15, 0.25)), xs_mm=xs, a_mm=a, b_mm=b, fat_mm=fat,

@@ -22,7 +22,7 @@ from dopus_sim.anatomy import SCATTER_SHAPE, SCATTER_SPACING_MM, Volunteer
 from dopus_sim.config import RenderConfig
 from dopus_sim.tissue import ALPHA_TGC
 
-DISPLAY_TOP_DB = 35.0       # display maximum above the mean speckle intensity of echogenicity 1
+DISPLAY_TOP_DB = 41.0       # display maximum above the mean speckle intensity of echogenicity 1
 PSF_BANDS = 12
 _SKEW = np.array([[1.0, 0.0, 0.0], [0.37, 1.0, 0.0], [0.23, 0.0, 1.0]], dtype=np.float32)
 

@@ -96,8 +96,10 @@ def tissue_maps(vol: Volunteer, pts: np.ndarray, inside: np.ndarray, beam: np.nd
     tex = _texture_map(vol, pts)
     in_skin = d_skin < vol.skin_mm
     in_fat = ~in_skin & (d_skin < fascia)
-    echo = np.where(in_skin, vol.echo_skin * tex, np.where(in_fat, vol.echo_fat * tex * tex,
-                                                           vol.echo_muscle * tex))
+    strands = _strands(d_skin, tex)
+    echo = np.where(in_skin, vol.echo_skin * tex, np.where(
+        in_fat, vol.echo_fat * tex * tex * (1.0 + 6.0 * strands * np.clip(tex - 0.8, 0.0, None)),
+        vol.echo_muscle * tex * (1.0 + 4.0 * strands * np.clip(tex - 0.6, 0.0, None))))
     alpha = np.where(in_skin, ALPHA_DB_CM_MHZ["skin"], np.where(in_fat, ALPHA_DB_CM_MHZ["fat"],
                                                                 ALPHA_DB_CM_MHZ["muscle"])).astype(np.float32)
     spec = np.zeros_like(echo)
@@ -107,7 +109,7 @@ def tissue_maps(vol: Volunteer, pts: np.ndarray, inside: np.ndarray, beam: np.nd
     # outward normal of the nested ellipses (skin, fascia, septa) and its incidence cosine
     ny, nz = ya[rs] / a[rs], zb[rs] / b[rs]
     cos_inc = np.abs(ny * beam[1] + nz * beam[2]) / (np.sqrt(ny * ny + nz * nz) + 1e-9)
-    spec[rs] = _interfaces(vol, d_skin[rs], fascia[rs], x0, tex[rs], in_fat[rs]) * specular_lobe(
+    spec[rs] = _interfaces(vol, d_skin[rs], fascia[rs], x0, tex[rs]) * specular_lobe(
         cos_inc, vol.specular_width_deg)
     _bones(vol, y, z, x0, beam, echo, alpha, spec)
     outside = ~inside | (rho > 1.0)
@@ -118,19 +120,30 @@ def tissue_maps(vol: Volunteer, pts: np.ndarray, inside: np.ndarray, beam: np.nd
 
 
 def _line(dist: np.ndarray, sigma: float = FASCIA_MM) -> np.ndarray:
-    return np.exp(-(dist / sigma) ** 2)
+    """Line profile across an interface: a compact bump of half-width 2·sigma (≈ exp(-(d/sigma)²))."""
+    q = np.maximum(1.0 - (dist * (0.5 / sigma)) ** 2, 0.0)
+    return q * q
 
 
-def _interfaces(vol: Volunteer, d_skin: np.ndarray, fascia: np.ndarray, x0: float, tex: np.ndarray,
-                in_fat: np.ndarray) -> np.ndarray:
-    """Coherent reflection amplitude (before the angle lobe) of skin entry, fascia, septa and fat septa."""
+def _strands(d_skin: np.ndarray, tex: np.ndarray) -> np.ndarray:
+    """Thin connective-tissue strands roughly parallel to the skin, wandering with the texture (0..1).
+
+    In fat they are the septa between lobules, in muscle the perimysium; both echo brighter.
+    """
+    c = np.cos((d_skin * (1.0 / 1.6) + 1.7 * tex) * (2 * np.pi))
+    for _ in range(5):
+        c = c * c
+    return c
+
+
+def _interfaces(vol: Volunteer, d_skin: np.ndarray, fascia: np.ndarray, x0: float, tex: np.ndarray
+                ) -> np.ndarray:
+    """Coherent reflection amplitude (before the angle lobe) of skin entry, fascia and septa."""
     refl = vol.fascia_reflectivity
     amp = 1.6 * refl * _line(d_skin - 0.1, 0.12) + refl * _line(d_skin - fascia)
     for depths, weight in zip(vol.septa_mm, (0.5, 0.4), strict=True):
         sept = fascia + float(np.interp(x0, vol.xs_mm, depths))
         amp = amp + weight * refl * np.clip(tex - 0.6, 0.0, None) * _line(d_skin - sept)
-    fat_septa = np.cos(2 * np.pi * (d_skin / 1.3 + 1.7 * tex)) ** 16
-    amp = amp + np.where(in_fat, 0.35 * refl * fat_septa * np.clip(tex - 0.8, 0.0, None), 0.0)
     return amp
 
 

@@ -66,7 +66,7 @@ class VesselCut:
 
 def vein_collapse(pressure_kpa: float, collapse_kpa: float) -> float:
     """Height ratio of a vein's lumen under an external pressure (1 open ... 0.05 flat)."""
-    return float(np.clip(1.0 - (pressure_kpa - collapse_kpa) / 2.0, 0.05, 1.0))
+    return float(np.clip(1.0 - (pressure_kpa - collapse_kpa) / 3.0, 0.05, 1.0))
 
 
 def _crossings(vessel: VesselPath, plane: ImagePlane) -> list[int]:

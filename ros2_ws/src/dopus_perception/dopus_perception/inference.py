@@ -1,0 +1,208 @@
+"""Inference backends: one model run per duplex frame, as fast as the hardware allows.
+
+A backend wraps a registry model in a :class:`Pipeline` — uint8 duplex frame in; normalisation
+``x / 127.5 - 1`` (= ``(x / 255 - 0.5) / 0.5``), the network, sigmoid and 0.5 threshold inside — and
+runs it eagerly, traced-and-frozen (TorchScript), or compiled with Inductor. All CPU backends use
+channels_last. Measured on the 2-core AMX CPU here (``benchmarks/bench_segmentation.py``), the order of
+speed is ``inductor_bf16`` < ``jit_bf16`` < ``eager_bf16`` < ``inductor_fp32`` < ``eager_fp32``;
+see docs/perception/README.md for the figures and the mask agreement with fp32.
+
+The recurrent state is a flat tuple of tensors in the backend's dtype and layout; the pipeline's state
+outputs are kept channels_last so that compiled graphs see the same strides on every call.
+"""
+
+from __future__ import annotations
+
+import copy
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from torch import nn
+from torch.nn.utils.fusion import fuse_conv_bn_eval
+
+log = logging.getLogger(__name__)
+CL = torch.channels_last
+
+
+class BackendError(RuntimeError):
+    """A backend is unknown, not supported on this machine, or failed to build."""
+
+
+@dataclass(frozen=True)
+class BackendSpec:
+    """How a backend runs the model."""
+
+    name: str
+    device: str  # "cpu" or "cuda"
+    dtype: torch.dtype  # weights and activations (autocast: activations only)
+    mode: str  # "eager", "jit" (trace + freeze) or "inductor" (torch.compile, freezing)
+    autocast: bool = False
+    description: str = ""
+
+
+BACKENDS: dict[str, BackendSpec] = {
+    spec.name: spec
+    for spec in (
+        BackendSpec("eager_fp32", "cpu", torch.float32, "eager", description="fp32 eager, channels_last (reference)"),
+        BackendSpec("eager_bf16", "cpu", torch.bfloat16, "eager", description="bf16 weights+activations, eager"),
+        BackendSpec("autocast_bf16", "cpu", torch.bfloat16, "eager", autocast=True,
+                    description="fp32 weights, bf16 autocast, eager"),
+        BackendSpec("jit_bf16", "cpu", torch.bfloat16, "jit", description="bf16, TorchScript trace + freeze"),
+        BackendSpec("inductor_fp32", "cpu", torch.float32, "inductor", description="fp32, torch.compile (freezing)"),
+        BackendSpec("inductor_bf16", "cpu", torch.bfloat16, "inductor", description="bf16, torch.compile (freezing)"),
+        BackendSpec("cuda_fp32", "cuda", torch.float32, "eager", description="CUDA fp32 eager"),
+        BackendSpec("cuda_fp16", "cuda", torch.float16, "eager", autocast=True, description="CUDA fp16 autocast"),
+    )
+}
+CPU_PREFERENCE = ("inductor_bf16", "jit_bf16", "eager_fp32")  # "auto" on CPU tries these in order
+CPU_PREFERENCE_NO_BF16 = ("inductor_fp32", "eager_fp32")
+CUDA_DEFAULT = "cuda_fp32"
+
+
+def bf16_supported() -> bool:
+    """Whether oneDNN has native bf16 kernels on this CPU (AVX-512 BF16 / AMX)."""
+    try:
+        return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
+    except (AttributeError, RuntimeError):
+        return False
+
+
+def auto_backends(device: str = "auto") -> tuple[str, ...]:
+    """Backends to try, best first, for ``device`` ("auto" = CUDA when present, else CPU)."""
+    if device == "cuda" or (device == "auto" and torch.cuda.is_available()):
+        return (CUDA_DEFAULT,)
+    return CPU_PREFERENCE if bf16_supported() else CPU_PREFERENCE_NO_BF16
+
+
+def fold_batchnorm(model: nn.Module) -> nn.Module:
+    """Fold every eval-mode BatchNorm2d that directly follows a Conv2d in an ``nn.Sequential`` into the
+    conv (in place, in fp32, before any cast to a lower precision); the BN becomes an Identity."""
+    for seq in [m for m in model.modules() if isinstance(m, nn.Sequential)]:
+        for i in range(len(seq) - 1):
+            conv, bn = seq[i], seq[i + 1]
+            if isinstance(conv, nn.Conv2d) and isinstance(bn, nn.BatchNorm2d):
+                seq[i] = fuse_conv_bn_eval(conv, bn)
+                seq[i + 1] = nn.Identity()
+    return model
+
+
+class Pipeline(nn.Module):
+    """uint8 (B, 2, H, W) duplex frame + state -> (prob float32 (B, H, W), mask uint8 0/255, *new_state)."""
+
+    def __init__(self, model: nn.Module, dtype: torch.dtype) -> None:
+        super().__init__()
+        self.model = model
+        self.dtype = dtype
+        self.recurrent = bool(model.recurrent)
+
+    def forward(self, frame_u8: torch.Tensor, *state: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        x = (frame_u8.to(self.dtype) * (1.0 / 127.5) - 1.0).contiguous(memory_format=CL)
+        logits, new_state = self.model(x, tuple(state) if self.recurrent else None)
+        logits = logits[:, 0].float()
+        prob = torch.sigmoid(logits)
+        mask = (prob > 0.5).to(torch.uint8) * 255
+        states = tuple(s.contiguous(memory_format=CL) for s in new_state) if self.recurrent else ()
+        return (prob, mask, *states)
+
+
+class InferenceRunner:
+    """A model prepared for one backend at one input size; call it once per frame."""
+
+    def __init__(self, model: nn.Module, backend: str = "eager_fp32", input_size: tuple[int, int] = (320, 320)):
+        if backend not in BACKENDS:
+            raise BackendError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
+        self.spec = BACKENDS[backend]
+        self._check_supported()
+        self.device = torch.device(self.spec.device)
+        self.input_size = tuple(input_size)
+        self.model_name = getattr(model, "model_name", type(model).__name__)
+        self.recurrent = bool(model.recurrent)
+        weights_dtype = torch.float32 if self.spec.autocast else self.spec.dtype
+        model = fold_batchnorm(copy.deepcopy(model).float().eval())
+        model = model.to(self.device, weights_dtype, memory_format=CL)
+        self._pipeline = Pipeline(model, torch.float32 if self.spec.autocast else self.spec.dtype).eval()
+        example = torch.zeros(1, 2, *self.input_size, dtype=torch.uint8, device=self.device)
+        state = model.init_state(example.float()) if self.recurrent else None
+        self._zero_state: tuple[torch.Tensor, ...] = (
+            tuple(s.to(self.spec.dtype if not self.spec.autocast else torch.float32).contiguous(memory_format=CL)
+                  for s in state) if state is not None else ()
+        )
+        self._fn = self._build(example)
+        self._warm_up(example)
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+    def _check_supported(self) -> None:
+        if self.spec.device == "cuda" and not torch.cuda.is_available():
+            raise BackendError(f"backend {self.spec.name} needs CUDA, which is not available")
+        if self.spec.device == "cpu" and self.spec.dtype == torch.bfloat16 and not bf16_supported():
+            raise BackendError(f"backend {self.spec.name} needs a CPU with native bf16 (AVX-512 BF16 / AMX)")
+
+    def _build(self, example: torch.Tensor) -> Callable[..., tuple[torch.Tensor, ...]]:
+        mode = self.spec.mode
+        if mode == "eager":
+            return self._pipeline
+        if mode == "jit":
+            with torch.no_grad():
+                traced = torch.jit.trace(self._pipeline, (example, *self._zero_state), check_trace=False)
+                return torch.jit.freeze(traced)
+        return torch.compile(self._pipeline, dynamic=False, fullgraph=True, options={"freezing": True})
+
+    def _warm_up(self, example: torch.Tensor, steps: int = 3) -> None:
+        """Run a few frames so that compilation, tracing and allocator warm-up happen now, not in a sweep."""
+        try:
+            state = self.init_state()
+            for _ in range(steps):
+                _, _, state = self.run(example, state)
+        except Exception as exc:  # compilers fail in many ways (no C++ compiler, unsupported op ...)
+            raise BackendError(f"backend {self.spec.name} failed to build: {type(exc).__name__}: {exc}") from exc
+
+    def init_state(self) -> tuple[torch.Tensor, ...]:
+        """The zero state of a new sweep (an empty tuple for non-recurrent models)."""
+        return self._zero_state
+
+    def to_tensor(self, bmode: np.ndarray, doppler: np.ndarray) -> torch.Tensor:
+        """Two uint8 (H, W) images -> uint8 (1, 2, H, W) tensor on the backend's device."""
+        frame = torch.from_numpy(np.stack([bmode, doppler]))[None]
+        return frame.to(self.device, non_blocking=True)
+
+    @torch.no_grad()
+    def run(
+        self, frame_u8: torch.Tensor, state: tuple[torch.Tensor, ...]
+    ) -> tuple[torch.Tensor, torch.Tensor, tuple[torch.Tensor, ...]]:
+        """-> (prob (1, H, W) float32, mask (1, H, W) uint8 0/255, new state); on the backend's device."""
+        if self.spec.autocast:
+            with torch.autocast(self.device.type, dtype=self.spec.dtype):
+                out = self._fn(frame_u8, *state)
+        else:
+            out = self._fn(frame_u8, *state)
+        return out[0], out[1], tuple(out[2:])
+
+
+def make_runner(
+    model: nn.Module, backend: str = "auto", input_size: tuple[int, int] = (320, 320), device: str = "auto"
+) -> InferenceRunner:
+    """Build the named backend, or with ``"auto"`` the first of :func:`auto_backends` that builds.
+
+    ``device`` ("auto", "cpu" or "cuda") restricts the choice; a named backend must run on it.
+    """
+    if device not in ("auto", "cpu", "cuda"):
+        raise BackendError(f"device must be 'auto', 'cpu' or 'cuda', got {device!r}")
+    if backend != "auto" and backend in BACKENDS and device != "auto" and BACKENDS[backend].device != device:
+        raise BackendError(f"backend {backend} runs on {BACKENDS[backend].device}, not on the requested {device}")
+    names = auto_backends(device) if backend == "auto" else (backend,)
+    errors = []
+    for name in names:
+        try:
+            return InferenceRunner(model, name, input_size)
+        except BackendError as exc:
+            if backend != "auto":
+                raise
+            log.warning("inference backend %s unavailable, trying the next: %s", name, exc)
+            errors.append(str(exc))
+    raise BackendError("no inference backend could be built: " + "; ".join(errors))
