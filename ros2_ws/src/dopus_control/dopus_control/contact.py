@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from dopus_control.robot_description import PROBE_FACE_ELEVATION_M, PROBE_FACE_LATERAL_M
-from dopus_control.skin import Skin
+from dopus_control.skin import ArmSkin
 from dopus_control.vec import cross
 
 FRICTION_V0 = 1e-3  # m/s, regularisation speed of the Coulomb friction
@@ -60,7 +60,7 @@ class TissueContact:
     """The lumped tissue model; see the module docstring."""
 
     def __init__(
-        self, skin: Skin, stiffness: float = 300.0, damping: float = 3.0, friction: float = 0.1,
+        self, skin: ArmSkin, stiffness: float = 300.0, damping: float = 3.0, friction: float = 0.1,
         samples: np.ndarray | None = None,
     ) -> None:
         self.skin = skin

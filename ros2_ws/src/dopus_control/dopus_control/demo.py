@@ -132,8 +132,8 @@ def run_demo(cfg: RobotConfig | None = None, length_mm: float = 100.0, fan_deg: 
             "sim_time_s": sim.t,
             "wall_time_s": time.perf_counter() - wall0,
             "real_time_factor": sim.t / (time.perf_counter() - wall0),
-            "tissue_stiffness_n_m": sim.cfg.tissue_stiffness_n_m,
-            "skin": type(sim.skin).__name__,
+            "tissue_stiffness_n_m": sim.tissue_stiffness,
+            "skin": sim.skin.source,
         })
         return figures, rec
     finally:

@@ -2,10 +2,13 @@
 
 The straight segment between the start and end points is sampled every millimetre and each sample
 is projected onto the skin; the path is that polyline, parametrised by arc length ``s``. The nominal
-probe orientation at ``s`` is normal to the skin with the image plane across the path:
-image y (depth) = inward normal, image z (elevational) = path tangent in the skin's tangent plane,
-image x (lateral) = y x z. A tilt ``a`` (the fan motion's out-of-plane angle) rotates that frame by
-``a`` about its lateral x axis: positive tilt leans the beam towards the direction of travel.
+probe orientation at ``s`` is normal to the skin with the image plane across the path, in the
+image-frame convention of ``robot_description`` and with ``dopus_sim.probe``'s handedness:
+image y (depth, the beam) = inward normal, image z (the image plane's normal) = minus the direction of
+travel, image x (lateral) = y x z = travel x beam, which is ``dopus_sim``'s ``lateral`` axis (its
+``elevation`` axis is -z). A tilt ``a`` (the fan motion's out-of-plane angle) rotates that frame by
+``a`` about its lateral x axis: a positive tilt turns the beam towards +z, i.e. back against the
+direction of travel - towards the heart on a sweep from the axilla to the wrist, as in ``dopus_sim``.
 """
 
 from __future__ import annotations
@@ -13,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from dopus_control.robot_description import probe_image_transform
-from dopus_control.skin import Skin
+from dopus_control.skin import ArmSkin
 from dopus_control.vec import cross, unit
 
 R_TIP_IMAGE = probe_image_transform()[:3, :3]
@@ -24,7 +27,7 @@ def rot_x(angle: float) -> np.ndarray:
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
-def project_to_skin(skin: Skin, point: np.ndarray, iters: int = 3) -> tuple[np.ndarray, np.ndarray, float]:
+def project_to_skin(skin: ArmSkin, point: np.ndarray, iters: int = 3) -> tuple[np.ndarray, np.ndarray, float]:
     """(surface point, outward normal, distance from ``point`` to it) for one world point."""
     p = np.asarray(point, dtype=float)
     q = skin.query(p)
@@ -34,16 +37,16 @@ def project_to_skin(skin: Skin, point: np.ndarray, iters: int = 3) -> tuple[np.n
 
 
 def image_frame(normal: np.ndarray, tangent: np.ndarray) -> np.ndarray:
-    """Nominal image-frame rotation for an outward skin normal and a travel direction."""
+    """Nominal image-frame rotation for an outward skin normal and a travel direction (see above)."""
     y = -unit(normal)
-    z = unit(tangent - y * float(tangent @ y))
+    z = -unit(tangent - y * float(tangent @ y))
     return np.column_stack((cross(y, z), y, z))
 
 
 class SkinPath:
     """The path from ``start`` to ``end`` (world points near the skin) on the skin surface."""
 
-    def __init__(self, skin: Skin, start: np.ndarray, end: np.ndarray, step: float = 1e-3) -> None:
+    def __init__(self, skin: ArmSkin, start: np.ndarray, end: np.ndarray, step: float = 1e-3) -> None:
         start, end = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
         n = max(2, int(np.ceil(np.linalg.norm(end - start) / step)) + 1)
         line = start + np.linspace(0.0, 1.0, n)[:, None] * (end - start)

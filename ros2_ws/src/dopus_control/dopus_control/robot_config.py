@@ -19,8 +19,9 @@ class RobotConfig:
     control_rate_hz: float = param(1000.0, "control and physics rate (Hz of simulated time)", lo=500.0, hi=4000.0)
     dynamics_rate_hz: float = param(200.0, "rate of the Cartesian inertia / nullspace projector update (Hz)",
                                     lo=50.0, hi=4000.0)
-    tissue_stiffness_n_m: float = param(300.0, "lumped normal stiffness of the arm's soft tissue (N/m)",
-                                        lo=50.0, hi=2000.0)
+    tissue_stiffness_n_m: float = param(0.0, "lumped normal stiffness of the arm's soft tissue (N/m); "
+                                        "0 = the volunteer's own (dopus_sim, 300-500), 300 for the phantom",
+                                        lo=0.0, hi=2000.0)
     tissue_damping_ns_m: float = param(3.0, "tissue damping (N s/m)", lo=0.0, hi=100.0)
     skin_friction: float = param(0.1, "probe-skin (gel) friction coefficient", lo=0.0, hi=1.0)
     force_noise_n: float = param(0.0, "standard deviation of noise added to the measured wrench (N)", lo=0.0, hi=1.0)

@@ -35,9 +35,11 @@ from dopus_control.motions import Hold, Inputs, Mode, Move, preload_anchor
 from dopus_control.path import R_TIP_IMAGE, SkinPath, project_to_skin
 from dopus_control.robot_config import RobotConfig
 from dopus_control.safety import Watchdog, bounded, finite_point
-from dopus_control.skin import Skin, make_skin
+from dopus_control.skin import ArmSkin, make_skin
 from dopus_control.sweep import Phase, SweepMotion, SweepParams
 from dopus_control.world import BulletWorld
+
+DEFAULT_TISSUE_STIFFNESS = 300.0  # N/m, the placeholder phantom's
 
 # elbow-up posture leaning towards the base's +x: the IK seed
 SEED_POSTURE = np.array([0.0, 0.6, 0.0, -1.2, 0.0, 1.34, 0.0])
@@ -103,14 +105,15 @@ class _Blend:
 class RobotSim:
     """The simulated iiwa scanning an arm; see the module docstring."""
 
-    def __init__(self, cfg: RobotConfig | None = None, skin: Skin | None = None) -> None:
+    def __init__(self, cfg: RobotConfig | None = None, skin: ArmSkin | None = None) -> None:
         self.cfg = cfg = validate(cfg or RobotConfig())
         self.dt = 1.0 / cfg.control_rate_hz
         self.skin = skin if skin is not None else make_skin(cfg.volunteer)
         yaw = math.radians(cfg.base_yaw_deg)
         self.model = RobotModel(np.array(cfg.base_xyz, dtype=float), yaw)
         self.world = BulletWorld(self.dt, np.array(cfg.base_xyz, dtype=float), yaw, self.skin.rings())
-        self.tissue = TissueContact(self.skin, cfg.tissue_stiffness_n_m, cfg.tissue_damping_ns_m, cfg.skin_friction)
+        self.tissue_stiffness = cfg.tissue_stiffness_n_m or self.skin.stiffness_n_m or DEFAULT_TISSUE_STIFFNESS
+        self.tissue = TissueContact(self.skin, self.tissue_stiffness, cfg.tissue_damping_ns_m, cfg.skin_friction)
         self.ctrl = CartesianImpedance(cfg.damping_ratio, cfg.nullspace_stiffness, cfg.nullspace_damping)
         lo, hi = rd.joint_limits_rad()
         self.shield = JointShield(lo, hi, rd.joint_speed_limits(), rd.joint_torque_limits(),

@@ -116,7 +116,7 @@ class SweepMotion:
 
     def target(self, t: float) -> Target:
         p, frame = self.path.frame_at(self.s)
-        inward, tan = frame[:, 1], frame[:, 2]
+        inward, tan = frame[:, 1], -frame[:, 2]
         lin_v = tan * self.sdot  # the depth correction is quasi-static: no velocity feed-forward for it
         zero = self._zero3
         return Target(p + inward * self.offset, frame @ self._tool, np.concatenate((lin_v, zero)),

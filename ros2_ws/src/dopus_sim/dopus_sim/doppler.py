@@ -48,7 +48,10 @@ class ProbeMotion:
 
 def wall_filter(v: np.ndarray, cutoff: float) -> np.ndarray:
     """Power transfer of the clutter filter at axial velocity v (same units as ``cutoff``)."""
-    r = (v / cutoff) ** 8
+    r = v * (1.0 / cutoff)
+    r = r * r
+    r = r * r
+    r = r * r
     return r / (1.0 + r)
 
 
@@ -80,12 +83,20 @@ def flow_maps(vol: Volunteer, cuts: list[VesselCut], beam: np.ndarray, time_s: f
 
 def _clutter_velocity(pts: np.ndarray, origin_mm: np.ndarray, beam: np.ndarray, motion: ProbeMotion
                       ) -> tuple[np.ndarray, np.ndarray]:
-    """Tissue velocity relative to the probe: towards-probe component (cm/s) and across-beam speed (mm/s)."""
+    """Tissue velocity relative to the probe: towards-probe component (cm/s) and across-beam speed (mm/s).
+
+    The probe point at offset r moves with v + ω × r; the tissue approaches the face when that motion
+    points along the beam.
+    """
     r = (pts - origin_mm.astype(np.float32)) * np.float32(1e-3)             # m
-    w = motion.angular_rad_s.astype(np.float32)
-    v = motion.linear_m_s.astype(np.float32) + np.cross(w, r)              # probe point velocity, m/s
-    towards = v @ beam.astype(np.float32)                                  # probe moving in: tissue approaches
-    across = np.linalg.norm(v - towards[..., None] * beam.astype(np.float32), axis=-1)
+    w = motion.angular_rad_s
+    lin = motion.linear_m_s
+    # v(r) = lin + w × r = lin + M r with M the cross-product matrix of w
+    m = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+    p = np.eye(3) - np.outer(beam, beam)
+    towards = float(lin @ beam) + r @ (m.T @ beam).astype(np.float32)
+    perp = (p @ lin).astype(np.float32) + r @ (p @ m).T.astype(np.float32)
+    across = np.sqrt(np.sum(perp * perp, axis=-1))
     return towards * np.float32(100.0), across * np.float32(1000.0)
 
 
@@ -113,16 +124,20 @@ def colour_flow(vol: Volunteer, cfg: RenderConfig, cuts: list[VesselCut], pts: n
     v_est = pv_s / np.maximum(p_s, 1e-9)
     flash_p, flash_v = _flash(cfg, pts[rows, cols], origin_mm, beam, motion, tissue_echo[rows, cols] * g2)
     k = DISPLAY_K * 10.0 ** (cfg.colour_gain_db / 10.0)
-    noise = rng.exponential(1.0, size=p_s.shape).astype(np.float32) * np.float32(NOISE_POWER)
     total = p_s + flash_p
-    snr = total / NOISE_POWER
-    sigma_v = vn * (0.3 + 0.5 / np.sqrt(np.maximum(snr, 1e-3))) / np.sqrt(cfg.doppler_ensemble)
-    mean_v = np.where(flash_p > p_s, flash_v, v_est)
-    v_hat = wrap(mean_v + sigma_v * rng.standard_normal(p_s.shape).astype(np.float32), vn)
-    signal = (total * k > 1.0) & (np.abs(v_hat) >= 0.3 * vc)
-    noisy = (noise * k > 1.0) & ~signal
-    v_noise = rng.uniform(-vn, vn, size=p_s.shape).astype(np.float32)
-    v_out = np.where(noisy, v_noise, v_hat)
+    cand = total * k > 1.0
+    mean_v = np.where(flash_p > p_s, flash_v, v_est)[cand]
+    snr = total[cand] / NOISE_POWER
+    sigma_v = vn * (0.3 + 0.5 / np.sqrt(snr)) / np.sqrt(cfg.doppler_ensemble)
+    v_out = np.zeros(p_s.shape, dtype=np.float32)
+    v_out[cand] = wrap(mean_v + sigma_v * rng.standard_normal(mean_v.shape, dtype=np.float32), vn)
+    signal = cand & (np.abs(v_out) >= 0.3 * vc)
+    # thermal noise: exponential power, displayed where it passes the threshold (at random velocity)
+    p_noise = float(np.exp(-1.0 / (k * NOISE_POWER)))
+    u = rng.random(p_s.shape, dtype=np.float32)
+    noisy = (u < p_noise) & ~signal
+    if noisy.any():
+        v_out[noisy] = (u[noisy] / p_noise * 2.0 - 1.0) * vn
     show = (signal | noisy) & (gain_amp[rows, cols] > 0)
     c = np.clip(np.rint(v_out / vn * 127.0), -127, 127).astype(np.int16)
     if cfg.invert_colour:
@@ -133,14 +148,24 @@ def colour_flow(vol: Volunteer, cfg: RenderConfig, cuts: list[VesselCut], pts: n
 
 def _flash(cfg: RenderConfig, pts: np.ndarray, origin_mm: np.ndarray, beam: np.ndarray, motion: ProbeMotion,
            echo: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Residual clutter power (blood units) and its velocity where the probe moves."""
+    """Residual clutter power (blood units) and its velocity where the probe moves.
+
+    Clutter motion is smooth across the image: it is evaluated on a 1/4 grid and resized.
+    """
+    zero = np.zeros_like(echo)
     if not (np.any(motion.linear_m_s) or np.any(motion.angular_rad_s)):
-        return np.zeros_like(echo), np.zeros_like(echo)
-    towards, across = _clutter_velocity(pts, origin_mm, beam, motion)
+        return zero, zero
+    h, w = echo.shape
+    small = np.ascontiguousarray(pts[::4, ::4])
+    towards, across = _clutter_velocity(small, origin_mm, beam, motion)
     clutter = 10.0 ** (cfg.clutter_db / 10.0)
     leak = clutter * wall_filter(towards, cfg.wall_filter_cm_s) + (across / cfg.flash_speed_mm_s) ** 2
-    smooth = cv2.GaussianBlur(echo.astype(np.float32), (0, 0), sigmaX=3.0)
-    return (leak * smooth / DISPLAY_K).astype(np.float32), towards.astype(np.float32)
+    if float(leak.max()) * 2.0 * 10.0 ** (cfg.colour_gain_db / 10.0) < 0.05:
+        return zero, zero
+    leak = cv2.resize(leak.astype(np.float32), (w, h), interpolation=cv2.INTER_LINEAR)
+    towards = cv2.resize(towards.astype(np.float32), (w, h), interpolation=cv2.INTER_LINEAR)
+    smooth = np.minimum(cv2.GaussianBlur(echo.astype(np.float32), (0, 0), sigmaX=3.0), 2.0)
+    return (leak * smooth / DISPLAY_K).astype(np.float32), towards
 
 
 def colour_lut() -> np.ndarray:

@@ -32,7 +32,7 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Pose
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Image
@@ -259,12 +259,18 @@ class Diagnostics:
 
 # --- running --------------------------------------------------------------------------------------
 def run_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
-    """Entry point body for a node process: returns the exit code (0 on Ctrl-C/SIGTERM)."""
+    """Entry point body for a node process.
+
+    Returns the exit code: 0 on Ctrl-C/SIGTERM, 2 on a configuration error, else the node's own
+    ``exit_code`` attribute when it ends itself by shutting its context down.
+    """
     rclpy.init(args=args)
     node = None
     try:
         node = factory()
-        rclpy.spin(node)
+        executor = MultiThreadedExecutor()
+        executor.add_node(node)
+        executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except ConfigError as err:
@@ -274,4 +280,4 @@ def run_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
-    return 0
+    return int(getattr(node, "exit_code", 0) or 0)

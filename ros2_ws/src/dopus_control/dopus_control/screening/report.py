@@ -1,0 +1,204 @@
+"""The screening report, computed from the sweep's MCAP recording alone (so a replay can rebuild it).
+
+Per frame (keyed by the screen stamp, which the pipeline copies through): the predicted mask, the
+simulator's label, the inference latency, the quality decision and its wall-clock arrival. Pipeline
+latency is the recorder's receive time of the quality decision minus that of the screen with the same
+stamp. Re-identification counters come from the last ReidState, the distance from the last SweepState.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+from mcap_ros2.reader import read_ros2_messages
+
+from dopus_common import topics
+
+REPORT_TOPICS = (
+    topics.SCREEN, topics.LABEL, topics.SEGMENTATION, topics.QUALITY, topics.REID_STATE, topics.SWEEP_STATE,
+)
+SWEEP_MOVING, SWEEP_DONE, SWEEP_STOPPED = 1, 3, 4
+REID_SEARCHING = 2
+
+
+@dataclass
+class Frame:
+    stamp_ns: int
+    screen_log_ns: int | None = None
+    mask: np.ndarray | None = None
+    label: np.ndarray | None = None
+    inference_ms: float | None = None
+    quality_good: bool | None = None
+    quality_log_ns: int | None = None
+    reid_active: bool = False
+
+
+@dataclass
+class Recording:
+    frames: dict[int, Frame] = field(default_factory=dict)
+    reid_states: list[Any] = field(default_factory=list)
+    sweep_states: list[Any] = field(default_factory=list)
+    frames_dropped: int = 0
+    sample_screens: dict[int, np.ndarray] = field(default_factory=dict)
+
+    def frame(self, stamp) -> Frame:
+        key = stamp.sec * 1_000_000_000 + stamp.nanosec
+        return self.frames.setdefault(key, Frame(stamp_ns=key))
+
+
+def _image(msg) -> np.ndarray:
+    channels = 3 if msg.encoding in ("bgr8", "rgb8") else 1
+    arr = np.frombuffer(bytes(msg.data), dtype=np.uint8).reshape(msg.height, msg.width, channels)
+    return arr[:, :, 0] if channels == 1 else arr
+
+
+def read_recording(path: Path, keep_screens: int = 0) -> Recording:
+    """Decode the report's topics from an MCAP (any ROS 2 MCAP reader would do the same)."""
+    rec = Recording()
+    screens_seen = 0
+    for item in read_ros2_messages(str(path), topics=list(REPORT_TOPICS)):
+        topic, msg, log_ns = item.channel.topic, item.ros_msg, item.log_time_ns
+        if topic == topics.SCREEN:
+            frame = rec.frame(msg.header.stamp)
+            frame.screen_log_ns = log_ns
+            if screens_seen < keep_screens:
+                rec.sample_screens[frame.stamp_ns] = _image(msg).copy()
+            screens_seen += 1
+        elif topic == topics.LABEL:
+            rec.frame(msg.header.stamp).label = _image(msg).copy()
+        elif topic == topics.SEGMENTATION:
+            frame = rec.frame(msg.header.stamp)
+            frame.mask = _image(msg.mask).copy()
+            frame.inference_ms = float(msg.inference_ms)
+            rec.frames_dropped = max(rec.frames_dropped, int(msg.frames_dropped))
+        elif topic == topics.QUALITY:
+            frame = rec.frame(msg.header.stamp)
+            frame.quality_good, frame.quality_log_ns = bool(msg.good), log_ns
+        elif topic == topics.REID_STATE:
+            rec.reid_states.append(msg)
+        elif topic == topics.SWEEP_STATE:
+            rec.sweep_states.append(msg)
+    _mark_reid(rec)
+    return rec
+
+
+def _mark_reid(rec: Recording) -> None:
+    """Flag frames taken while re-identification was searching (for the Fig. 8b markers)."""
+    spans, start = [], None
+    for state in rec.reid_states:
+        t = state.header.stamp.sec * 1_000_000_000 + state.header.stamp.nanosec
+        if state.state == REID_SEARCHING and start is None:
+            start = t
+        elif state.state != REID_SEARCHING and start is not None:
+            spans.append((start, t))
+            start = None
+    if start is not None:
+        spans.append((start, float("inf")))
+    for frame in rec.frames.values():
+        frame.reid_active = any(a <= frame.stamp_ns <= b for a, b in spans)
+
+
+def dice_iou(mask: np.ndarray, label: np.ndarray) -> tuple[float, float]:
+    """Dice and IoU of the vessel class; both empty counts as a perfect 1.0."""
+    if label.shape != mask.shape:
+        label = cv2.resize(label, (mask.shape[1], mask.shape[0]), interpolation=cv2.INTER_NEAREST)
+    pred, truth = mask > 0, label > 0
+    inter = np.logical_and(pred, truth).sum()
+    total = pred.sum() + truth.sum()
+    union = np.logical_or(pred, truth).sum()
+    if total == 0:
+        return 1.0, 1.0
+    return float(2 * inter / total), float(inter / union)
+
+
+def _percentiles(values: list[float]) -> dict[str, float | None]:
+    if not values:
+        return {"p50": None, "p99": None}
+    return {"p50": float(np.percentile(values, 50)), "p99": float(np.percentile(values, 99))}
+
+
+def scored_frames(rec: Recording) -> list[Frame]:
+    """Frames with both a mask and a label, in time order."""
+    return [f for _, f in sorted(rec.frames.items()) if f.mask is not None and f.label is not None]
+
+
+def _sweep_summary(rec: Recording) -> dict[str, Any]:
+    moving = [s for s in rec.sweep_states if s.state == SWEEP_MOVING]
+    ended = [s for s in rec.sweep_states if s.state in (SWEEP_DONE, SWEEP_STOPPED)]
+    def secs(s) -> float:
+        return s.header.stamp.sec + s.header.stamp.nanosec * 1e-9
+    last = rec.sweep_states[-1] if rec.sweep_states else None
+    return {
+        "sweep_distance_mm": float(last.distance_mm) if last else 0.0,
+        "total_time_s": (secs(ended[0]) - secs(moving[0])) if moving and ended else None,
+        "sweep_completed": bool(ended and ended[0].state == SWEEP_DONE),
+        "sweep_end_reason": ended[0].reason if ended else "sweep did not end",
+    }
+
+
+def _reid_summary(rec: Recording) -> dict[str, Any]:
+    last = rec.reid_states[-1] if rec.reid_states else None
+    if last is None:
+        return {"reid_occurrences": 0, "reid_steps_mean": 0.0, "reid_success_rate": None}
+    return {
+        "reid_occurrences": int(last.occurrences),
+        "reid_steps_mean": float(last.steps_mean),
+        "reid_success_rate": float(last.success_rate) if last.occurrences else None,
+    }
+
+
+def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_time_s: float | None,
+                 compounding: dict[str, Any] | None = None) -> tuple[dict[str, Any], Recording]:
+    """The report's JSON fields (stable once landed) and the decoded recording for the pictures."""
+    rec = read_recording(recording_path, keep_screens=0)
+    frames = scored_frames(rec)
+    scores = [dice_iou(f.mask, f.label) for f in frames]
+    dice = np.array([s[0] for s in scores]) if scores else np.zeros(0)
+    iou = np.array([s[1] for s in scores]) if scores else np.zeros(0)
+    pipeline = [
+        (f.quality_log_ns - f.screen_log_ns) / 1e6 for f in rec.frames.values()
+        if f.quality_log_ns is not None and f.screen_log_ns is not None
+    ]
+    screens = sum(1 for f in rec.frames.values() if f.screen_log_ns is not None)
+    masks = sum(1 for f in rec.frames.values() if f.mask is not None)
+    compounding = compounding or {}
+    report = {
+        "volunteer": int(volunteer),
+        "reid_enabled": bool(reid_enabled),
+        "frames": int(len(frames)),
+        "screens": int(screens),
+        "masks": int(masks),
+        "dice_mean": float(dice.mean()) if dice.size else None,
+        "dice_sd": float(dice.std()) if dice.size else None,
+        "iou_mean": float(iou.mean()) if iou.size else None,
+        "iou_sd": float(iou.std()) if iou.size else None,
+        "dice_histogram": np.histogram(dice, bins=10, range=(0.0, 1.0))[0].tolist(),
+        "iou_histogram": np.histogram(iou, bins=10, range=(0.0, 1.0))[0].tolist(),
+        **_reid_summary(rec),
+        **_sweep_summary(rec),
+        "wall_time_s": wall_time_s,
+        "compounding_time_s": compounding.get("compounding_time_s"),
+        "volume_dice": compounding.get("volume_dice"),
+        "surface_distance_mean_mm": compounding.get("surface_distance_mean_mm"),
+        "surface_distance_max_mm": compounding.get("surface_distance_max_mm"),
+        "segmentation_latency_ms": _percentiles([f.inference_ms for f in frames if f.inference_ms is not None]),
+        "pipeline_latency_ms": _percentiles(pipeline),
+        "frames_dropped": int(max(rec.frames_dropped, screens - masks)),
+        "per_frame": [
+            {"stamp_s": f.stamp_ns * 1e-9, "dice": d, "iou": i, "reid_active": f.reid_active,
+             "quality_good": f.quality_good}
+            for f, d, i in zip(frames, dice.tolist(), iou.tolist(), strict=True)
+        ],
+    }
+    return report, rec
+
+
+def write_report_json(report: dict[str, Any], out_dir: Path) -> Path:
+    path = Path(out_dir) / "report.json"
+    path.write_text(json.dumps(report, indent=2))
+    return path

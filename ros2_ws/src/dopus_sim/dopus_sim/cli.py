@@ -1,0 +1,102 @@
+"""`./dopus sim render`, `./dopus sim sheet` and `./dopus dataset`."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    """Render one frame over the artery and write screen.png, label.png and meta.json."""
+    import cv2
+
+    from dopus_sim.anatomy import make_volunteer
+    from dopus_sim.probe import probe_pose_over_artery
+    from dopus_sim.render import render
+
+    vol = make_volunteer(args.volunteer)
+    pose = probe_pose_over_artery(vol, args.along_mm, args.tilt_deg, args.branch)
+    res = render(vol, pose, args.force_n, args.time_s)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    cv2.imwrite(str(out / "screen.png"), res.screen)
+    cv2.imwrite(str(out / "label.png"), res.label)
+    meta = dict(res.meta, branch=args.branch, along_mm=args.along_mm, tilt_deg=args.tilt_deg)
+    (out / "meta.json").write_text(json.dumps(meta, indent=2, default=_jsonable))
+    arteries = [v for v in res.meta["vessels"] if v["kind"] == "artery"]
+    for v in arteries:
+        print(f"{v['name']}: depth {v['depth_mm']:.1f} mm, Doppler angle {v['doppler_angle_deg']:.1f} deg, "
+              f"axial velocity {v['axial_velocity_cm_s']:+.1f} cm/s")
+    print(f"wrote {out}/screen.png, label.png, meta.json")
+    return 0
+
+
+def cmd_sheet(args: argparse.Namespace) -> int:
+    """Write a contact sheet PNG."""
+    import cv2
+
+    from dopus_sim.anatomy import make_volunteer
+    from dopus_sim.sheet import contact_sheet
+
+    vol = make_volunteer(args.volunteer)
+    sheet = contact_sheet(vol, args.branch, args.along_mm or None, tuple(args.tilts), args.frames)
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    cv2.imwrite(str(out), sheet)
+    print(f"wrote {out} ({sheet.shape[1]}x{sheet.shape[0]})")
+    return 0
+
+
+def cmd_dataset(args: argparse.Namespace) -> int:
+    """Generate the training set (one HDF5 per volunteer)."""
+    from dopus_sim.dataset import DatasetSpec, generate
+
+    spec = DatasetSpec(volunteers=list(args.volunteers), seed=args.seed, frames=args.frames)
+    for path in generate(args.out, spec):
+        print(path)
+    return 0
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add `sim render`, `sim sheet` and `dataset` to the `./dopus` command line."""
+    sim = subparsers.add_parser("sim", help="duplex ultrasound simulator (render frames, contact sheets)")
+    sim_sub = sim.add_subparsers(dest="sim_command", metavar="SIM_COMMAND")
+    sim.set_defaults(func=lambda _args: (sim.print_help(), 2)[1])
+
+    r = sim_sub.add_parser("render", help="render one frame with the probe over the artery")
+    r.add_argument("--volunteer", type=int, default=0, help="volunteer id (0-6 built in, others generated)")
+    r.add_argument("--along-mm", type=float, default=300.0, help="arc length along the artery from the axilla")
+    r.add_argument("--tilt-deg", type=float, default=0.0, help="out-of-plane tilt (+ aims the beam proximally)")
+    r.add_argument("--time-s", type=float, default=0.0, help="time (cardiac phase)")
+    r.add_argument("--force-n", type=float, default=1.0, help="contact force")
+    r.add_argument("--branch", choices=("radial", "ulnar"), default="radial", help="forearm artery to follow")
+    r.add_argument("--out", required=True, help="output directory")
+    r.set_defaults(func=cmd_render)
+
+    s = sim_sub.add_parser("sheet", help="contact sheet: frames along a sweep, with/without tilt, one heartbeat")
+    s.add_argument("--volunteer", type=int, default=0)
+    s.add_argument("--branch", choices=("radial", "ulnar"), default="radial")
+    s.add_argument("--along-mm", type=float, nargs="*", default=[], help="positions (default: three)")
+    s.add_argument("--tilts", type=float, nargs="+", default=[0.0, 10.0], help="tilts in degrees")
+    s.add_argument("--frames", type=int, default=6, help="frames over one heartbeat")
+    s.add_argument("--out", required=True, help="output PNG file")
+    s.set_defaults(func=cmd_sheet)
+
+    d = subparsers.add_parser("dataset", help="generate the training set (HDF5 per volunteer)")
+    d.add_argument("--out", required=True, help="output directory")
+    d.add_argument("--volunteers", type=int, nargs="+", default=list(range(7)), help="volunteer ids")
+    d.add_argument("--seed", type=int, default=0)
+    d.add_argument("--frames", type=int, default=None, help="frames per sweep (default 400-500 at random)")
+    d.set_defaults(func=cmd_dataset)
