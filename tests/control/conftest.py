@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 
 import pytest
+
 from dopus_common.config import from_dict
 from dopus_control.robot_config import RobotConfig
 from dopus_control.robot_sim import RobotSim, SweepStateId
@@ -20,13 +21,14 @@ def in_contact(sim: RobotSim, t_max: float = 6.0) -> RobotSim:
 
 @pytest.fixture
 def make_sim() -> Iterator[Callable[..., RobotSim]]:
-    """``make_sim(**config)`` builds a RobotSim (closed after the test)."""
+    """``make_sim(contact=False, **config)`` builds a RobotSim (closed after the test); with ``contact``
+    it has started the configured sweep and is moving in steady contact."""
     sims: list[RobotSim] = []
 
-    def _make(**overrides) -> RobotSim:
+    def _make(contact: bool = False, **overrides) -> RobotSim:
         sim = RobotSim(from_dict(RobotConfig, overrides))
         sims.append(sim)
-        return sim
+        return in_contact(sim) if contact else sim
 
     yield _make
     for sim in sims:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from dopus_control.contact import TissueContact, probe_wrench
 from dopus_control.path import SkinPath
 from dopus_control.skin import ArmSkin, make_skin, placeholder_skin

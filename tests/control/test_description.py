@@ -5,10 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
+
 from dopus_control import robot_description as rd
 from dopus_control.dynamics import RobotModel, yaw_matrix
-from dopus_control.world import BulletWorld
 from dopus_control.skin import placeholder_skin
+from dopus_control.world import BulletWorld
 
 FRAMES = [f"iiwa_link_{i}" for i in range(1, 8)] + [rd.FLANGE_FRAME, rd.PROBE_LINK, rd.TIP_FRAME, rd.IMAGE_FRAME]
 BASE = np.array([0.35, -0.55, 0.0])
@@ -109,3 +110,9 @@ def test_pybullet_uses_the_urdf_inertias() -> None:
         assert inertia[0] == pytest.approx(mass * (3 * r * r + length**2) / 12, rel=1e-5)
     finally:
         world.close()
+
+
+def test_robot_yaml_is_generated_from_the_config() -> None:
+    from dopus_control.robot_config import YAML_PATH, config_yaml
+
+    assert YAML_PATH.read_text() == config_yaml()

@@ -6,12 +6,11 @@ import math
 
 import numpy as np
 import pytest
+
 from dopus_control.demo import SweepRecorder, run_until_state
 from dopus_control.fan import GoalRejected
 from dopus_control.motions import Mode
 from dopus_control.robot_sim import SweepStateId
-
-from tests.control.conftest import in_contact
 
 
 def test_default_motors_are_off_and_torques_drive_the_robot(make_sim) -> None:
@@ -26,7 +25,7 @@ def test_default_motors_are_off_and_torques_drive_the_robot(make_sim) -> None:
 
 
 def test_steady_contact_force_on_the_phantom(make_sim) -> None:
-    sim = in_contact(make_sim())
+    sim = make_sim(contact=True)
     sim.pause(True)
     sim.run_until(sim.t + 1.5)
     forces = []
@@ -44,7 +43,7 @@ def test_steady_contact_force_on_the_phantom(make_sim) -> None:
 
 @pytest.mark.parametrize("stiffness", [125.0, 500.0])
 def test_force_holds_over_the_tissue_range(make_sim, stiffness: float) -> None:
-    sim = in_contact(make_sim(tissue_stiffness_n_m=stiffness))
+    sim = make_sim(contact=True, tissue_stiffness_n_m=stiffness)
     sim.run_until(sim.t + 1.0)
     assert sim.normal_force == pytest.approx(1.0, abs=0.05)
 
@@ -60,11 +59,11 @@ def test_50mm_sweep_follows_the_skin(make_sim) -> None:
     assert fig["normal_error_max_deg"] < 2.0
     assert fig["force_mean_n"] == pytest.approx(1.0, abs=0.2)
     assert sim.kin.pos[0] == pytest.approx(0.35, abs=1e-3)
-    assert sim.world.contacts() == []  # no rigid contact anywhere: the probe rests on the soft tissue
+    assert len(sim.world.contacts()) == 0  # no rigid contact anywhere: the probe rests on the soft tissue
 
 
 def test_fan_motion_settles_and_sets_the_trajectory_tilt(make_sim) -> None:
-    sim = in_contact(make_sim())
+    sim = make_sim(contact=True)
     sim.run_until(sim.t + 0.3)
     goal = sim.fan_motion(10.0)
     assert sim.status().state == SweepStateId.PAUSED
@@ -86,7 +85,7 @@ def test_fan_motion_settles_and_sets_the_trajectory_tilt(make_sim) -> None:
 
 @pytest.mark.parametrize("angle", [25.0, -20.5, math.nan, math.inf])
 def test_fan_goals_beyond_20_deg_or_not_finite_are_refused(make_sim, angle: float) -> None:
-    sim = in_contact(make_sim())
+    sim = make_sim(contact=True)
     with pytest.raises(GoalRejected, match="fan angle"):
         sim.fan_motion(angle)
     assert sim.status().state == SweepStateId.MOVING  # nothing changed
@@ -107,9 +106,9 @@ def test_bad_sweep_requests_are_refused(make_sim) -> None:
 
 
 def test_pushing_past_the_force_limit_stops_and_lifts_off(make_sim) -> None:
-    sim = in_contact(make_sim())
+    sim = make_sim(contact=True)
     z0 = sim.kin.pos[2]
-    sim.push("iiwa_link_7", np.array([0.0, 0.0, -40.0]), duration=3.0)  # someone leans on the robot
+    sim.push("iiwa_link_7", np.array([0.0, 0.0, -20.0]), duration=3.0)  # someone leans on the robot
     assert sim.run_until(sim.t + 2.0, lambda s: s.status().state == SweepStateId.STOPPED, check_every=1)
     st = sim.status()
     assert "force limit" in st.reason and st.control_mode == Mode.POSITION
@@ -122,8 +121,7 @@ def test_pushing_past_the_force_limit_stops_and_lifts_off(make_sim) -> None:
 
 
 def test_dead_command_stream_holds_in_position_control(make_sim) -> None:
-    sim = make_sim(watchdog_timeout_s=0.3)
-    in_contact(sim)
+    sim = make_sim(contact=True, watchdog_timeout_s=0.3)
     for _ in range(10):
         sim.heartbeat("command")
         sim.step(100)
@@ -142,7 +140,7 @@ def test_dead_command_stream_holds_in_position_control(make_sim) -> None:
 
 
 def test_emergency_stop_holds_and_refuses_motion(make_sim) -> None:
-    sim = in_contact(make_sim())
+    sim = make_sim(contact=True)
     sim.estop(True)
     sim.step(200)
     held = sim.kin.pos.copy()
@@ -157,7 +155,7 @@ def test_emergency_stop_holds_and_refuses_motion(make_sim) -> None:
 
 
 def test_mode_switch_does_not_jump(make_sim) -> None:
-    sim = in_contact(make_sim())
+    sim = make_sim(contact=True)
     sim.run_until(sim.t + 0.5)
     taus, forces = [], []
     for i in range(600):

@@ -5,9 +5,9 @@ from __future__ import annotations
 import cv2
 import numpy as np
 import pytest
+
 from dopus_common import screen
 from dopus_common.config import ConfigError
-
 from dopus_perception.hsv import HsvSplitConfig, ScreenError, split_screen
 
 RED = (0, 0, 200)  # BGR: H 0, S 255, V 200

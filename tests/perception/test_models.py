@@ -65,7 +65,7 @@ def test_the_recurrent_ones_are_the_rnn_rows() -> None:
 @pytest.mark.parametrize("name", RECURRENT)
 def test_history_changes_the_output_and_reset_restores_it(name: str) -> None:
     torch.manual_seed(0)
-    model = build_model(name).eval()
+    model = build_model(name).train()  # batch statistics: an untrained eval-mode net barely responds at all
     history, probe = frames(2, seed=1), frames(1, seed=2)[0]
     with torch.no_grad():
         fresh, _ = model(probe, None)

@@ -8,6 +8,7 @@ setup(
     name=package_name,
     version="0.1.0",
     packages=find_packages(exclude=["test"]),
+    package_data={package_name: ["description/*.urdf"]},  # the robot description loaded by PyBullet/Pinocchio
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
@@ -22,6 +23,7 @@ setup(
     entry_points={
         "console_scripts": [
             "reid = dopus_control.nodes.reid:main",
+            "robot = dopus_control.nodes.robot:main",
         ],
     },
 )

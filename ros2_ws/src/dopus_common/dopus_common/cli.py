@@ -6,7 +6,14 @@ import argparse
 import importlib
 import sys
 
-PACKAGE_CLIS = ("dopus_common.commands", "dopus_sim.cli", "dopus_perception.cli", "dopus_control.cli")
+PACKAGE_CLIS = (
+    "dopus_common.commands",
+    "dopus_sim.cli",
+    "dopus_perception.cli",
+    "dopus_control.cli",
+    "dopus_control.screening.cli",
+    "dopus_mapping.cli",
+)
 
 
 def build_parser() -> argparse.ArgumentParser:

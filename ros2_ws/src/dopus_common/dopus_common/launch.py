@@ -120,8 +120,7 @@ def ros_args(spec: NodeSpec, use_sim_time: bool, tmpdir: Path) -> list[str]:
     default_name = _default_name(spec.module)
     for f in spec.param_files:
         args += ["--params-file", str(_rename_params_file(f, default_name, spec.name, tmpdir))]
-    overrides = dict(spec.parameters)
-    overrides["use_sim_time"] = use_sim_time
+    overrides = {"use_sim_time": use_sim_time, **spec.parameters}  # a node may opt out (the clock's source)
     inline = tmpdir / f"{spec.name}-overrides.yaml"
     inline.write_text(yaml.safe_dump({spec.name: {"ros__parameters": overrides}}))
     return args + ["--params-file", str(inline)]

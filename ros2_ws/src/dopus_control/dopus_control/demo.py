@@ -27,15 +27,20 @@ from dopus_control.robot_config import RobotConfig
 from dopus_control.robot_sim import RobotSim, SweepStateId
 
 
+def skin_point_under(sim: RobotSim) -> np.ndarray:
+    """The skin point the tip is pressed into: the tip moved out along the skin normal by its depth."""
+    q = sim.skin.query(sim.kin.pos)
+    return sim.kin.pos + q.normal[0] * q.depth[0]
+
+
 def path_error(sim: RobotSim, path: SkinPath) -> float:
     """Tangent-plane distance (m) of the tip's skin point from the path."""
-    surface = sim.skin.query(sim.kin.pos).surface[0]
-    return path.closest(surface)[1]
+    return path.closest(skin_point_under(sim))[1]
 
 
 def normal_error(sim: RobotSim, path: SkinPath, tilt_rad: float) -> float:
     """Angle (rad) between the probe centreline and the commanded direction at the tip's path point."""
-    s, _ = path.closest(sim.skin.query(sim.kin.pos).surface[0])
+    s, _ = path.closest(skin_point_under(sim))
     wanted = path.tip_rotation(s, tilt_rad)[:, 2]
     axis = sim.kin.rot[:, 2]
     return math.acos(min(1.0, float(axis @ wanted)))
@@ -146,17 +151,18 @@ def plot_demo(rec: SweepRecorder, figures: dict[str, float], path) -> None:
 
     t = np.array(rec.t)
     force_d = np.full_like(t, 1.0)
+    position = (t, np.array(rec.mode) == 1, "position control")
     panels = [
         Panel("Measured normal contact force", "N",
-              [Series("measured", t, np.array(rec.force)), Series("desired 1 N", t, force_d, dashed=True)]),
+              [Series("measured", t, np.array(rec.force)), Series("desired 1 N", t, force_d, dashed=True)],
+              position),
         Panel("Probe along the path", "mm", [Series("distance travelled", t, np.array(rec.distance_mm))]),
-        Panel("Tip off the planned path (skin tangent plane, while moving)", "mm",
+        Panel("Tip off the planned path, skin tangent plane, while moving", "mm",
               [Series("path error", t, np.array(rec.path_error_mm))]),
-        Panel("Probe axis off the commanded direction (while moving)", "deg",
+        Panel("Probe axis off the commanded direction, while moving", "deg",
               [Series("normal error", t, np.array(rec.normal_error_deg))]),
         Panel("Out-of-plane tilt (fan motion)", "deg",
-              [Series("measured tilt", t, np.array(rec.tilt_deg)),
-               Series("position control", t, np.array(rec.mode, float) * 10.0, dashed=True)]),
+              [Series("measured tilt", t, np.array(rec.tilt_deg))], position),
     ]
     title = (f"robot demo: force {figures['force_mean_n']:.3f} +- {figures['force_sd_n']:.3f} N, path error max "
              f"{figures['path_error_max_mm']:.3f} mm, fan settle {figures['fan_settle_s']:.2f} s, "

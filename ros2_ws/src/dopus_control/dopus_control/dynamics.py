@@ -3,7 +3,8 @@
 ``RobotModel.update(q, v)`` computes, in one pass, everything the controller needs at the
 ``probe_tip`` frame in the world: pose, twist, Jacobian (LOCAL_WORLD_ALIGNED), joint-space inertia
 ``M``, and the nonlinear effects ``C(q, v) v + g(q)``. The base may be placed anywhere in the world
-with a yaw about the vertical (gravity then stays along the base's -z).
+with a yaw about the vertical: the base pose is prepended to the first joint's placement, so
+Pinocchio's universe frame is the world (gravity -z).
 """
 
 from __future__ import annotations
@@ -38,32 +39,39 @@ class RobotModel:
 
     def __init__(self, base_pos: np.ndarray | None = None, base_yaw: float = 0.0, urdf: str | None = None) -> None:
         self.model = pin.buildModelFromUrdf(str(urdf or rd.URDF_PATH))
-        self.data = self.model.createData()
         self.base_pos = np.zeros(3) if base_pos is None else np.asarray(base_pos, dtype=float)
         self.base_rot = yaw_matrix(base_yaw)
+        self._place_base(pin.SE3(self.base_rot, self.base_pos))
+        self.data = self.model.createData()
         self.tip_id = self.model.getFrameId(rd.TIP_FRAME)
         self.image_id = self.model.getFrameId(rd.IMAGE_FRAME)
         self.lower, self.upper = rd.joint_limits_rad()
-        self._rot6 = np.kron(np.eye(2), self.base_rot)
         self._lower = np.tril_indices(self.model.nv, -1)
+
+    def _place_base(self, world_base: pin.SE3) -> None:
+        """Put the base at ``world_base``: Pinocchio's universe becomes the world frame (gravity -z)."""
+        m = self.model
+        m.jointPlacements[1] = world_base * m.jointPlacements[1]
+        for frame in m.frames:
+            if frame.parentJoint == 0 and frame.name != "universe":
+                frame.placement = world_base * frame.placement
 
     def update(self, q: np.ndarray, v: np.ndarray) -> Kinematics:
         m, d = self.model, self.data
         pin.computeAllTerms(m, d, q, v)
         pin.updateFramePlacement(m, d, self.tip_id)
-        jac = self._rot6 @ pin.getFrameJacobian(m, d, self.tip_id, pin.LOCAL_WORLD_ALIGNED)
+        jac = pin.getFrameJacobian(m, d, self.tip_id, pin.LOCAL_WORLD_ALIGNED)
         oMf = d.oMf[self.tip_id]
-        pos = self.base_pos + self.base_rot @ oMf.translation
         mass = d.M.copy()
         mass[self._lower] = mass.T[self._lower]  # Pinocchio fills the upper triangle only
-        return Kinematics(pos, self.base_rot @ oMf.rotation, jac @ v, jac, mass, d.nle.copy())
+        return Kinematics(oMf.translation.copy(), oMf.rotation.copy(), jac @ v, jac, mass, d.nle.copy())
 
     def frame_pose(self, q: np.ndarray, frame: str) -> tuple[np.ndarray, np.ndarray]:
         """World pose (position, rotation) of any frame of the URDF at configuration ``q``."""
         fid = self.model.getFrameId(frame)
         pin.framesForwardKinematics(self.model, self.data, q)
         oMf = self.data.oMf[fid]
-        return self.base_pos + self.base_rot @ oMf.translation, self.base_rot @ oMf.rotation
+        return oMf.translation.copy(), oMf.rotation.copy()
 
     def tip_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return self.frame_pose(q, rd.TIP_FRAME)
@@ -76,7 +84,7 @@ class RobotModel:
         ``margin``. Returns (q, converged)."""
         q = np.array(q0, dtype=float)
         lo, hi = self.lower + margin, self.upper - margin
-        target = pin.SE3(self.base_rot.T @ rot, self.base_rot.T @ (pos - self.base_pos))
+        target = pin.SE3(rot, pos)
         for _ in range(iters):
             pin.framesForwardKinematics(self.model, self.data, q)
             err_se3 = self.data.oMf[self.tip_id].actInv(target)

@@ -66,7 +66,7 @@ class Move:
                  ang_speed: float = np.radians(30.0), min_time: float = 0.3) -> None:
         self.segments = []
         t = t0
-        for (p0, r0), (p1, r1) in zip(waypoints[:-1], waypoints[1:]):
+        for (p0, r0), (p1, r1) in zip(waypoints[:-1], waypoints[1:], strict=True):
             dist = float(np.linalg.norm(p1 - p0))
             rotvec = pin.log3(r1 @ r0.T)
             duration = max(1.875 * max(dist / speed, np.linalg.norm(rotvec) / ang_speed), min_time)

@@ -60,7 +60,7 @@ class SkinPath:
         self.length = float(self.s[-1])
         tangents = np.gradient(self.points, self.s, axis=0)
         self.tangents = tangents / np.linalg.norm(tangents, axis=1, keepdims=True)
-        self.frames = np.array([image_frame(n, t) for n, t in zip(self.normals, self.tangents)])
+        self.frames = np.array([image_frame(n, t) for n, t in zip(self.normals, self.tangents, strict=True)])
         self._dpoints = np.diff(self.points, axis=0)
         self._dframes = np.diff(self.frames, axis=0)
 

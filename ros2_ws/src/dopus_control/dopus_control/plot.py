@@ -9,7 +9,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-WHITE, BLACK, GREY = (255, 255, 255), (0, 0, 0), (200, 200, 200)
+WHITE, BLACK, GREY, SHADE = (255, 255, 255), (0, 0, 0), (200, 200, 200), (235, 225, 215)
 COLOURS = ((200, 80, 0), (0, 130, 230), (60, 160, 60), (40, 40, 200))  # BGR
 FONT = cv2.FONT_HERSHEY_SIMPLEX
 
@@ -27,6 +27,7 @@ class Panel:
     title: str
     y_label: str
     series: list[Series] = field(default_factory=list)
+    shade: tuple[np.ndarray, np.ndarray, str] | None = None  # (x, bool mask, label): shaded spans
 
 
 def _nice_ticks(lo: float, hi: float, n: int = 5) -> np.ndarray:
@@ -60,6 +61,18 @@ def _polyline(img: np.ndarray, pts: np.ndarray, colour: tuple[int, int, int], da
             cv2.polylines(img, [seg], False, colour, 2, cv2.LINE_AA)
 
 
+def _shade(img: np.ndarray, shade: tuple[np.ndarray, np.ndarray, str], box: tuple[int, int, int, int],
+           x_lim: tuple[float, float]) -> None:
+    x0, y0, w, h = box
+    xs, mask, label = np.asarray(shade[0], float), np.asarray(shade[1], bool), shade[2]
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], mask.astype(int), [0]])))
+    for a, b in zip(edges[::2], edges[1::2], strict=True):
+        pa = int(x0 + (xs[a] - x_lim[0]) / (x_lim[1] - x_lim[0]) * w)
+        pb = int(x0 + (xs[b - 1] - x_lim[0]) / (x_lim[1] - x_lim[0]) * w)
+        cv2.rectangle(img, (pa, y0), (pb, y0 + h), SHADE, -1)
+    cv2.putText(img, f"shaded: {label}", (x0 + 6, y0 + 14), FONT, 0.4, BLACK, 1, cv2.LINE_AA)
+
+
 def _draw_panel(img: np.ndarray, panel: Panel, box: tuple[int, int, int, int], x_lim: tuple[float, float],
                 x_label: str | None) -> None:
     x0, y0, w, h = box
@@ -68,6 +81,8 @@ def _draw_panel(img: np.ndarray, panel: Panel, box: tuple[int, int, int, int], x
         px = x0 + (x - x_lim[0]) / (x_lim[1] - x_lim[0]) * w
         py = y0 + h - (y - y_lim[0]) / (y_lim[1] - y_lim[0]) * h
         return np.column_stack([px, py])
+    if panel.shade is not None:
+        _shade(img, panel.shade, box, x_lim)
     for ty in _nice_ticks(*y_lim):
         py = int(round(y0 + h - (ty - y_lim[0]) / (y_lim[1] - y_lim[0]) * h))
         cv2.line(img, (x0, py), (x0 + w, py), GREY, 1)
@@ -78,15 +93,15 @@ def _draw_panel(img: np.ndarray, panel: Panel, box: tuple[int, int, int, int], x
         if x_label is not None:
             cv2.putText(img, f"{tx:g}", (px - 8, y0 + h + 18), FONT, 0.42, BLACK, 1, cv2.LINE_AA)
     cv2.rectangle(img, (x0, y0), (x0 + w, y0 + h), BLACK, 1)
-    cv2.putText(img, panel.title, (x0, y0 - 8), FONT, 0.5, BLACK, 1, cv2.LINE_AA)
-    cv2.putText(img, panel.y_label, (x0 - 58, y0 - 8), FONT, 0.42, BLACK, 1, cv2.LINE_AA)
-    for i, s in enumerate(panel.series):
+    cv2.putText(img, f"{panel.title} ({panel.y_label})", (x0, y0 - 8), FONT, 0.5, BLACK, 1, cv2.LINE_AA)
+    lx = x0 + w
+    for i, s in reversed(list(enumerate(panel.series))):  # legend above the box, right-aligned
         colour = COLOURS[i % len(COLOURS)]
         _polyline(img, to_px(np.asarray(s.x, float), np.asarray(s.y, float)), colour, s.dashed)
-        lx = x0 + w - 230
-        ly = y0 + 18 + 18 * i
-        cv2.line(img, (lx, ly - 4), (lx + 24, ly - 4), colour, 2)
-        cv2.putText(img, s.label, (lx + 30, ly), FONT, 0.42, BLACK, 1, cv2.LINE_AA)
+        (tw, _), _ = cv2.getTextSize(s.label, FONT, 0.42, 1)
+        lx -= tw + 40
+        cv2.line(img, (lx, y0 - 12), (lx + 24, y0 - 12), colour, 2)
+        cv2.putText(img, s.label, (lx + 30, y0 - 8), FONT, 0.42, BLACK, 1, cv2.LINE_AA)
     if x_label is not None:
         cv2.putText(img, x_label, (x0 + w // 2 - 30, y0 + h + 38), FONT, 0.5, BLACK, 1, cv2.LINE_AA)
 

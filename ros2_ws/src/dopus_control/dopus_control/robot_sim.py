@@ -19,9 +19,9 @@ Bad requests raise ``GoalRejected`` with the reason (``start_sweep`` returns it 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from enum import IntEnum
-from typing import Callable
 
 import numpy as np
 
@@ -30,7 +30,7 @@ from dopus_control import robot_description as rd
 from dopus_control.contact import Contact, TissueContact, probe_wrench
 from dopus_control.dynamics import Kinematics, RobotModel
 from dopus_control.fan import FanGoal, FanMotion, GoalRejected, measure_tilt
-from dopus_control.impedance import CartesianImpedance, Gains, JointShield, OperationalSpace, Target
+from dopus_control.impedance import CartesianImpedance, Gains, JointShield, OperationalSpace
 from dopus_control.motions import Hold, Inputs, Mode, Move, preload_anchor
 from dopus_control.path import R_TIP_IMAGE, SkinPath, project_to_skin
 from dopus_control.robot_config import RobotConfig
@@ -96,7 +96,9 @@ class RobotState:
 
 @dataclass
 class _Blend:
-    target: Target
+    """The law being blended out: its (still running) source and gains."""
+
+    source: Hold | Move | SweepMotion | FanMotion
     gains: Gains
     t0: float
     duration: float
@@ -113,7 +115,8 @@ class RobotSim:
         self.model = RobotModel(np.array(cfg.base_xyz, dtype=float), yaw)
         self.world = BulletWorld(self.dt, np.array(cfg.base_xyz, dtype=float), yaw, self.skin.rings())
         self.tissue_stiffness = cfg.tissue_stiffness_n_m or self.skin.stiffness_n_m or DEFAULT_TISSUE_STIFFNESS
-        self.tissue = TissueContact(self.skin, self.tissue_stiffness, cfg.tissue_damping_ns_m, cfg.skin_friction)
+        self.tissue = TissueContact(self.skin, self.tissue_stiffness, cfg.tissue_damping_ns_m, cfg.skin_friction,
+                                    cfg.tissue_linear_depth_mm * 1e-3, cfg.tissue_stiffening_n_m3)
         self.ctrl = CartesianImpedance(cfg.damping_ratio, cfg.nullspace_stiffness, cfg.nullspace_damping)
         lo, hi = rd.joint_limits_rad()
         self.shield = JointShield(lo, hi, rd.joint_speed_limits(), rd.joint_torque_limits(),
@@ -133,6 +136,7 @@ class RobotSim:
         self.sweep_id = 0
         self.fan: FanGoal | None = None
         self._fan_count = 0
+        self._fan_within = 0.0  # time the executing fan goal has been within tolerance
         self._transfer: Move | None = None
         self._stop_reason = ""
         self._stop_kind = ""
@@ -191,17 +195,21 @@ class RobotSim:
         k = self.kin
         self.contact: Contact = self.tissue.compute(k.pos, k.rot, k.twist[:3], k.twist[3:])
         wrench = probe_wrench(self.contact, k.pos, k.rot)
+        force_world = -self.contact.force
         if self.cfg.force_noise_n > 0:
             wrench[:3] += self._rng.normal(0.0, self.cfg.force_noise_n, 3)
+            force_world = k.rot @ wrench[:3]
         self.wrench = wrench
-        force_world = k.rot @ wrench[:3]
         self.force_magnitude = float(np.linalg.norm(force_world)) if self.contact.in_contact else 0.0
         self.normal_force = max(0.0, -float(force_world @ self.contact.normal)) if self.contact.in_contact else 0.0
 
     def _step(self) -> None:
         self._sense()
         self._supervise()
-        self.source.advance(self.t, self.dt, Inputs(self.normal_force, self.kin.pos, self.kin.rot))
+        inputs = Inputs(self.normal_force, self.kin.pos, self.kin.rot)
+        self.source.advance(self.t, self.dt, inputs)
+        if self._blend is not None and self._blend.source is not self.source:
+            self._blend.source.advance(self.t, self.dt, inputs)
         if self._ops is None or self._steps % self._ops_every == 0:
             self._ops = OperationalSpace(self.kin)
         ops = self._ops
@@ -223,14 +231,13 @@ class RobotSim:
         if a >= 1.0:
             self._blend = None
             return wrench
-        return (1 - a) * self.ctrl.wrench(self.kin, b.target, b.gains, ops) + a * wrench
+        return (1 - a) * self.ctrl.wrench(self.kin, b.source.target(self.t), b.gains, ops) + a * wrench
 
     def _switch(self, source: Hold | Move | SweepMotion | FanMotion, ramp: float | None = None) -> None:
         """Make ``source`` active, blending the commanded wrench from the current law over ``ramp``."""
         ramp = self.cfg.mode_ramp_s if ramp is None else ramp
-        old = self.source.target(self.t)
-        if ramp > 0:
-            self._blend = _Blend(Target.hold(old.pos, old.rot), self._gains[self.source.mode], self.t, ramp)
+        if ramp > 0 and source is not self.source:
+            self._blend = _Blend(self.source, self._gains[self.source.mode], self.t, ramp)
         self.source = source
 
     def _hold_here(self) -> Hold:
@@ -307,8 +314,8 @@ class RobotSim:
             dist = project_to_skin(self.skin, p)[2] * 1e3
             if dist > c.skin_tolerance_mm:
                 raise GoalRejected(f"{name} point is {dist:.1f} mm from the skin (> {c.skin_tolerance_mm:g} mm)")
+        bounded("sweep length", float(np.linalg.norm(end - start)) * 1e3, 1.0, c.sweep_max_length_mm, "mm")
         path = SkinPath(self.skin, start, end)
-        bounded("sweep length", path.length * 1e3, 1.0, c.sweep_max_length_mm, "mm")
         return path, speed, self._check_reach(path)
 
     def _check_reach(self, path: SkinPath) -> np.ndarray:
@@ -382,15 +389,20 @@ class RobotSim:
 
     # ---- fan motion ------------------------------------------------------------------------------
 
-    def fan_motion(self, angle_deg: float, max_speed_deg_s: float = 0.0) -> FanGoal:
-        """Accept a fan goal (angle relative to the nominal orientation) or raise GoalRejected."""
+    def check_fan_goal(self, angle_deg: float, max_speed_deg_s: float = 0.0) -> tuple[float, float]:
+        """(angle, speed) of an acceptable fan goal, or GoalRejected with the reason."""
         c = self.cfg
+        angle = bounded("fan angle", angle_deg, -c.fan_max_angle_deg, c.fan_max_angle_deg, "deg")
+        speed = bounded("fan speed", max_speed_deg_s, 0.0, c.fan_max_speed_deg_s, "deg/s") or c.fan_speed_deg_s
         if self.estopped or self._stop_reason:
             raise GoalRejected(f"robot stopped: {self._stop_reason or 'emergency stop'}")
         if self.sweep is None or self._transfer is not None or self.sweep.phase in (Phase.APPROACH, Phase.SETTLE):
             raise GoalRejected("no sweep in contact with the skin")
-        angle = bounded("fan angle", angle_deg, -c.fan_max_angle_deg, c.fan_max_angle_deg, "deg")
-        speed = bounded("fan speed", max_speed_deg_s, 0.0, c.fan_max_speed_deg_s, "deg/s") or c.fan_speed_deg_s
+        return angle, speed
+
+    def fan_motion(self, angle_deg: float, max_speed_deg_s: float = 0.0) -> FanGoal:
+        """Accept a fan goal (angle relative to the nominal orientation) or raise GoalRejected."""
+        angle, speed = self.check_fan_goal(angle_deg, max_speed_deg_s)
         self._finish_fan("aborted", "pre-empted by a new goal")
         self._fan_count += 1
         self.fan = FanGoal(self._fan_count, angle, speed, self.t, current_deg=self.tilt_deg())
@@ -416,7 +428,7 @@ class RobotSim:
         if fan.status != "executing" or self.t < self.source.end_time:
             return
         if abs(fan.error_deg) <= c.fan_tolerance_deg:
-            self._fan_within = getattr(self, "_fan_within", 0.0) + self.dt
+            self._fan_within += self.dt
             if self._fan_within >= c.fan_hold_s:
                 self._finish_fan("succeeded", f"reached {fan.current_deg:+.2f} deg")
         else:

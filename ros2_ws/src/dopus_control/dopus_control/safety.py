@@ -7,7 +7,7 @@ torque, the emergency stop, and the hold in position control when the watchdog f
 from __future__ import annotations
 
 import math
-from typing import Iterable
+from collections.abc import Iterable
 
 import numpy as np
 

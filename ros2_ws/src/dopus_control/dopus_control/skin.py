@@ -15,6 +15,7 @@ gradient of the section's implicit equation, including the taper along x) and th
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,6 +43,7 @@ class ArmSkin:
         self.da = np.gradient(self.a, self.xs)
         self.db = np.gradient(self.b, self.xs)
         self._table = np.column_stack((self.a, self.b, self.da, self.db))  # uniform in x: O(1) lookup
+        self._rows = self._table.tolist()  # the same, for the scalar path
         self.stiffness_n_m = stiffness_n_m
         self.source = source
 
@@ -68,6 +70,24 @@ class ArmSkin:
         cos_n = (normal[:, 1] * y + normal[:, 2] * zc) / np.maximum(rho, 1e-12)
         depth = (scale - 1.0) * rho * cos_n
         return SkinQuery(np.column_stack((x, ys, zs + b)), normal, depth)
+
+    def depth_normal(self, x: float, y: float, z: float) -> tuple[float, float, float, float]:
+        """``query`` for one point in plain floats (the contact's hot path): (depth, nx, ny, nz)."""
+        f = min(max((x - self.x0) / self.step, 0.0), len(self._rows) - 1.000001)
+        i = int(f)
+        w = f - i
+        r0, r1 = self._rows[i], self._rows[i + 1]
+        a, b, da, db = ((1.0 - w) * u + w * v for u, v in zip(r0, r1, strict=True))
+        zc = z - b
+        if y == 0.0 and zc == 0.0:
+            return b, 0.0, 0.0, 1.0  # on the section's centre: a depth of b, "up"
+        scale = 1.0 / math.sqrt((y / a) ** 2 + (zc / b) ** 2)  # centre -> skin along the ray
+        ys, zs = y * scale, zc * scale
+        gx = -2.0 * ys * ys * da / a**3 - 2.0 * zs * db / b**2 - 2.0 * zs * zs * db / b**3
+        gy, gz = 2.0 * ys / a**2, 2.0 * zs / b**2
+        g = math.sqrt(gx * gx + gy * gy + gz * gz)
+        nx, ny, nz = gx / g, gy / g, gz / g
+        return (scale - 1.0) * (ny * y + nz * zc), nx, ny, nz
 
     def rings(self, n_along: int = 13, n_around: int = 48) -> np.ndarray:
         """(n_along, n_around, 3) skin points on sections spread evenly along the arm."""

@@ -119,5 +119,5 @@ class SweepMotion:
         inward, tan = frame[:, 1], -frame[:, 2]
         lin_v = tan * self.sdot  # the depth correction is quasi-static: no velocity feed-forward for it
         zero = self._zero3
-        return Target(p + inward * self.offset, frame @ self._tool, np.concatenate((lin_v, zero)),
-                      np.concatenate((tan * self.sddot, zero)))
+        accel = np.concatenate((tan * self.sddot, zero)) if self.sddot else None
+        return Target(p + inward * self.offset, frame @ self._tool, np.concatenate((lin_v, zero)), accel)

@@ -14,9 +14,9 @@ from __future__ import annotations
 import numpy as np
 import pybullet as pb
 
+from dopus_common.transforms import matrix_to_quat
 from dopus_control import robot_description as rd
 from dopus_control.dynamics import yaw_matrix
-from dopus_common.transforms import matrix_to_quat
 
 TABLE_SIZE = (0.9, 0.5, 0.04)  # m; its top is at world z = 0
 TABLE_CENTRE = (0.35, 0.0, -0.02)
@@ -54,7 +54,7 @@ class BulletWorld:
         pb.setJointMotorControlArray(self.robot, self.joints, pb.VELOCITY_CONTROL,
                                      forces=[0.0] * len(self.joints), physicsClientId=c)
         self.table = self._box(TABLE_SIZE, TABLE_CENTRE)
-        self.arm = [self._hull(a, b) for a, b in zip(skin_rings[:-1], skin_rings[1:])]
+        self.arm = [self._hull(a, b) for a, b in zip(skin_rings[:-1], skin_rings[1:], strict=True)]
         for body in self.arm:
             pb.setCollisionFilterPair(self.robot, body, self.probe_link, -1, 0, physicsClientId=c)
 
@@ -81,7 +81,7 @@ class BulletWorld:
         return pb.createMultiBody(0.0, col, vis, basePosition=centre.tolist(), physicsClientId=self.cid)
 
     def reset(self, q: np.ndarray) -> None:
-        for j, qi in zip(self.joints, q):
+        for j, qi in zip(self.joints, q, strict=True):
             pb.resetJointState(self.robot, j, float(qi), 0.0, physicsClientId=self.cid)
 
     def read(self) -> tuple[np.ndarray, np.ndarray]:

@@ -35,12 +35,15 @@ Incremental and final
 
 from __future__ import annotations
 
+import bisect
 import math
 import time
+from collections import deque
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
+
 from dopus_common.config import param, validate
 from dopus_common.screen import IMAGE_DEPTH_MM, IMAGE_WIDTH_MM
 from dopus_common.transforms import matrix_to_quat, quat_to_matrix
@@ -130,6 +133,37 @@ def corner_motion_mm(a: ImagePose, b: ImagePose, shape: tuple[int, int], mm_per_
     return float(np.max(np.linalg.norm(a.to_world(x, y) - b.to_world(x, y), axis=1)))
 
 
+class PoseBuffer:
+    """The last ``size`` image poses by stamp (ns, increasing), for matching each mask to its nearest pose."""
+
+    def __init__(self, size: int = 400) -> None:
+        self._stamps: deque[int] = deque(maxlen=size)
+        self._poses: deque[ImagePose] = deque(maxlen=size)
+
+    def __len__(self) -> int:
+        return len(self._stamps)
+
+    @property
+    def newest_ns(self) -> int | None:
+        return self._stamps[-1] if self._stamps else None
+
+    def add(self, stamp_ns: int, pose: ImagePose) -> None:
+        """Append a pose; one older than the newest is ignored (out of order)."""
+        if self._stamps and stamp_ns < self._stamps[-1]:
+            return
+        self._stamps.append(stamp_ns)
+        self._poses.append(pose)
+
+    def nearest(self, stamp_ns: int, tolerance_ns: int) -> ImagePose | None:
+        """The pose nearest in stamp to ``stamp_ns`` if it is at most ``tolerance_ns`` away, else None."""
+        if not self._stamps:
+            return None
+        stamps = list(self._stamps)
+        i = bisect.bisect_left(stamps, stamp_ns)
+        best = min((j for j in (i - 1, i) if 0 <= j < len(stamps)), key=lambda j: abs(stamps[j] - stamp_ns))
+        return self._poses[best] if abs(stamps[best] - stamp_ns) <= tolerance_ns else None
+
+
 # --- the voxel volume -----------------------------------------------------------------------------
 class VoxelVolume:
     """A dense uint8 block of the world-anchored voxel lattice (0 empty, 255 vessel) that grows on demand.
@@ -177,13 +211,18 @@ class VoxelVolume:
         return np.all((local >= 0) & (local < np.array(self.shape)), axis=1)
 
     def grow_to(self, lo: np.ndarray, hi: np.ndarray, margin: int, max_voxels: int) -> None:
-        """Make the block cover global indices [lo, hi] (inclusive), adding ``margin`` voxels where it grows."""
+        """Make the block cover global indices [lo, hi] (inclusive).
+
+        Where it grows it adds ``margin`` voxels, or half its current extent along that axis if more,
+        so a long sweep reallocates O(log length) times rather than once per slice.
+        """
         if self.data.size == 0:
             new_lo, new_hi = lo - margin, hi + margin
         else:
             cur_lo, cur_hi = self.offset, self.offset + np.array(self.shape) - 1
-            new_lo = np.where(lo < cur_lo, lo - margin, cur_lo)
-            new_hi = np.where(hi > cur_hi, hi + margin, cur_hi)
+            extra = np.maximum(margin, np.array(self.shape) // 2)
+            new_lo = np.where(lo < cur_lo, lo - extra, cur_lo)
+            new_hi = np.where(hi > cur_hi, hi + extra, cur_hi)
         new_shape = new_hi - new_lo + 1
         if int(np.prod(new_shape)) > max_voxels:
             raise MemoryError(f"volume would grow to {tuple(new_shape)} voxels (> max_voxels {max_voxels})")
@@ -202,10 +241,10 @@ class VoxelVolume:
 
     def cropped(self, margin: int = 1) -> VoxelVolume:
         """A copy restricted to the bounding box of the vessel voxels plus ``margin`` empty voxels."""
-        nz = np.argwhere(self.data > 0)
-        if nz.size == 0:
+        box = occupied_box(self.data > 0)
+        if box is None:
             return VoxelVolume(self.voxel_mm, self.offset.copy(), (0, 0, 0))
-        lo, hi = nz.min(axis=0), nz.max(axis=0) + 1
+        lo, hi = np.array([b.start for b in box]), np.array([b.stop for b in box])
         out = np.zeros(tuple(int(n) for n in hi - lo + 2 * margin), dtype=np.uint8)
         out[margin:margin + hi[0] - lo[0], margin:margin + hi[1] - lo[1], margin:margin + hi[2] - lo[2]] = \
             self.data[lo[0]:hi[0], lo[1]:hi[1], lo[2]:hi[2]]
@@ -249,11 +288,55 @@ def surface_mask(occ: np.ndarray) -> np.ndarray:
     if occ.size == 0:
         return occ.copy()
     padded = np.pad(occ, 1)
-    interior = padded[1:-1, 1:-1, 1:-1].copy()
+    interior = occ.copy()
     for axis in range(3):
-        for step in (-1, 1):
-            interior &= np.roll(padded, step, axis=axis)[1:-1, 1:-1, 1:-1]
+        for side in (slice(0, -2), slice(2, None)):  # the neighbour before / after along this axis
+            view = [slice(1, -1)] * 3
+            view[axis] = side
+            interior &= padded[tuple(view)]
     return occ & ~interior
+
+
+def occupied_box(occ: np.ndarray, margin: int = 0) -> tuple[slice, slice, slice] | None:
+    """Bounding box of the true voxels grown by ``margin`` (clamped to the array), or None when empty."""
+    if occ.size == 0 or not occ.any():
+        return None
+    box = []
+    for axis in range(3):
+        idx = np.flatnonzero(occ.any(axis=tuple(a for a in range(3) if a != axis)))
+        box.append(slice(max(0, int(idx[0]) - margin), min(occ.shape[axis], int(idx[-1]) + 1 + margin)))
+    return tuple(box)  # type: ignore[return-value]
+
+
+def close_in_slabs(data: np.ndarray, radius: int, slab: int = 64) -> None:
+    """Binary closing (cube of ``radius``) of a uint8 0/255 volume in place, slab by slab.
+
+    The slabs run along the longest axis of the occupied box and each is cropped to its own
+    occupied box, so the work follows the vessel rather than the bounding box of the whole sweep
+    (a diagonal sweep). The closing at a voxel depends on voxels within 2·radius only, so a context
+    of 2·radius around each slab makes the result identical to closing the whole volume at once.
+    """
+    occ = data > 0
+    box = occupied_box(occ)
+    if box is None or radius <= 0:
+        return
+    axis = int(np.argmax([b.stop - b.start for b in box]))
+    ctx = 2 * radius
+    for start in range(box[axis].start, box[axis].stop, slab):
+        stop = min(start + slab, box[axis].stop)
+        lo, hi = max(0, start - ctx), min(data.shape[axis], stop + ctx)
+        window = [slice(None)] * 3
+        window[axis] = slice(lo, hi)
+        sub = occupied_box(occ[tuple(window)], ctx)
+        if sub is None:
+            continue
+        closed = closing(occ[tuple(window)][sub], radius)
+        region = [sub[b] if b != axis else slice(lo + sub[b].start, lo + sub[b].stop) for b in range(3)]
+        keep_lo, keep_hi = max(start, region[axis].start), min(stop, region[axis].stop)
+        local = [slice(None)] * 3
+        local[axis] = slice(keep_lo - region[axis].start, keep_hi - region[axis].start)
+        region[axis] = slice(keep_lo, keep_hi)
+        data[tuple(region)] = np.where(closed[tuple(local)], np.uint8(255), np.uint8(0))
 
 
 def closing(vol: np.ndarray, radius: int) -> np.ndarray:
@@ -325,7 +408,7 @@ class Compounder:
         cur = _Slice(np.asarray(mask) >= self.cfg.threshold, pose, (float(spacing[0]), float(spacing[1])))
         if self.cfg.interpolate and self._prev is not None:
             self._fill_between(self._prev, cur)
-        self._insert(cur.mask, cur.pose, cur.mm_per_px, (0, 0), cur.mask.shape)
+        self._set_points(self._samples(cur.mask, cur.pose, cur.mm_per_px, (0, 0), cur.mask.shape))
         self._prev = cur
         self.slices += 1
         self.finalized = False
@@ -349,56 +432,54 @@ class Compounder:
         blend = ma.any() and mb.any()
         sa, sb = (signed_distance(ma), signed_distance(mb)) if blend else (None, None)
         origin = (box[1].start, box[0].start)
+        parts = []
         for i in range(1, n + 1):
             t = i / (n + 1)
             if blend:
                 m = ((1.0 - t) * sa + t * sb) < 0.0
             else:
                 m = ma if t < 0.5 else mb
-            self._insert(m, interpolate_pose(a.pose, b.pose, t), b.mm_per_px, origin, b.mask.shape)
+            parts.append(self._samples(m, interpolate_pose(a.pose, b.pose, t), b.mm_per_px, origin, b.mask.shape))
+        self._set_points(np.concatenate(parts))
 
-    def _insert(self, mask: np.ndarray, pose: ImagePose, mm_per_px: tuple[float, float],
-                origin_uv: tuple[int, int], shape: tuple[int, int]) -> None:
-        """Set the voxels under the vessel pixels of ``mask`` (a crop of an image of ``shape`` at ``origin_uv``)."""
+    def _samples(self, mask: np.ndarray, pose: ImagePose, mm_per_px: tuple[float, float],
+                 origin_uv: tuple[int, int], shape: tuple[int, int]) -> np.ndarray:
+        """World samples (N, 3) mm of the vessel pixels of ``mask`` (a crop at ``origin_uv`` of a ``shape`` image)."""
         self.inserted += 1
         v, u = np.nonzero(mask)
         if u.size == 0:
-            return
+            return np.zeros((0, 3))
         step = self.cfg.sample_factor * self.cfg.voxel_mm
         ku, kv = max(1, math.ceil(mm_per_px[0] / step)), max(1, math.ceil(mm_per_px[1] / step))
         du = (np.arange(ku) + 0.5) / ku - 0.5
         dv = (np.arange(kv) + 0.5) / kv - 0.5
-        uu = (u[:, None, None] + origin_uv[0] + du[None, None, :]).ravel()
-        vv = (v[:, None, None] + origin_uv[1] + dv[None, :, None]).ravel()
-        pts = pixel_to_world(uu, vv, shape, pose, mm_per_px)
-        self._set_points(pts)
+        grid = (len(u), kv, ku)
+        uu = np.broadcast_to(u[:, None, None] + origin_uv[0] + du[None, None, :], grid).ravel()
+        vv = np.broadcast_to(v[:, None, None] + origin_uv[1] + dv[None, :, None], grid).ravel()
+        return pixel_to_world(uu, vv, shape, pose, mm_per_px)
 
     def _set_points(self, pts: np.ndarray) -> None:
-        idx = np.unique(self.volume.lattice_index(pts), axis=0)
-        inside = self.volume.contains(idx)
-        if not inside.all():
+        if len(pts) == 0:
+            return
+        idx = self.volume.lattice_index(pts)
+        lo, hi = idx.min(axis=0), idx.max(axis=0)
+        if np.any(lo < self.volume.offset) or np.any(hi >= self.volume.offset + np.array(self.volume.shape)):
             if self.cfg.grow:
                 margin = int(round(self.cfg.grow_margin_mm / self.cfg.voxel_mm))
-                self.volume.grow_to(idx.min(axis=0), idx.max(axis=0), margin, self.cfg.max_voxels)
+                self.volume.grow_to(lo, hi, margin, self.cfg.max_voxels)
             else:
+                inside = self.volume.contains(idx)
                 self.dropped_samples += int(np.count_nonzero(~inside))
                 idx = idx[inside]
         self.volume.set_indices(idx)
 
     # -- final ------------------------------------------------------------------------------------
     def finalize(self) -> VoxelVolume:
-        """Run the final pass (closing over the occupied box) once; returns the volume."""
+        """Run the final pass (closing, slab by slab along the vessel) once; returns the volume."""
         if self.finalized:
             return self.volume
         t0 = time.perf_counter()
-        r = self.cfg.closing_radius
-        nz = np.argwhere(self.volume.data > 0)
-        if r > 0 and nz.size:
-            lo = np.maximum(nz.min(axis=0) - r, 0)
-            hi = np.minimum(nz.max(axis=0) + r + 1, np.array(self.volume.shape))
-            region = (slice(lo[0], hi[0]), slice(lo[1], hi[1]), slice(lo[2], hi[2]))
-            closed = closing(self.volume.data[region] > 0, r)
-            self.volume.data[region] = np.where(closed, np.uint8(255), np.uint8(0))
+        close_in_slabs(self.volume.data, self.cfg.closing_radius)
         self.final_time_s = time.perf_counter() - t0
         self.time_s += self.final_time_s
         self.finalized = True

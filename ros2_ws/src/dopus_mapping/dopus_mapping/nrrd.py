@@ -1,10 +1,12 @@
 """A minimal NRRD (NRRD0004) writer and reader for 3D uint8 volumes with spacing and origin.
 
-Layout: ``sizes: nx ny nz`` with the first axis fastest in the file, so a NumPy array indexed
-``[x, y, z]`` is written in Fortran order. ``space dimension: 3`` (the robot world frame, not an
-anatomical space); ``space directions`` carries the voxel spacing (axis aligned) and ``space origin``
-the world position of the centre of voxel (0, 0, 0), both in millimetres. Encodings: ``raw`` or
-``gzip``. The reader reads what the writer writes (attached header, uint8/int8, raw or gzip).
+Layout: a NumPy array indexed ``[x, y, z]`` is written as it lies in memory (C order, z fastest,
+no copy), so the file's axes are (z, y, x): ``sizes: nz ny nx`` and ``space directions`` (0,0,sz)
+(0,sy,0) (sx,0,0) — the directions tell every NRRD reader which world axis each file axis is.
+``space dimension: 3`` (the robot world frame, not an anatomical space); ``space origin`` is the
+world position of the centre of voxel (0, 0, 0); millimetres throughout. Encodings: ``raw`` or
+``gzip``. :func:`read_nrrd` reads axis-aligned uint8/int8 files (attached header, raw or gzip) and
+returns the array indexed [x, y, z] whatever the file's axis order.
 """
 
 from __future__ import annotations
@@ -25,17 +27,17 @@ def _vector(values: np.ndarray) -> str:
 
 def nrrd_header(shape: tuple[int, ...], spacing: tuple[float, float, float], origin: np.ndarray,
                 encoding: str = "gzip", content: str = "") -> str:
-    """The text header (ending in the blank line) of a uint8 3D volume."""
+    """The text header (ending in the blank line) of a uint8 volume of ``shape`` (x, y, z) stored z fastest."""
     if encoding not in ("raw", "gzip"):
         raise ValueError(f"encoding must be 'raw' or 'gzip', got {encoding!r}")
-    directions = " ".join(_vector(np.eye(3)[i] * spacing[i]) for i in range(3))
+    directions = " ".join(_vector(np.eye(3)[i] * spacing[i]) for i in (2, 1, 0))
     lines = [
         "NRRD0004",
         "# written by dopus_mapping.nrrd",
         "type: uint8",
         "dimension: 3",
         "space dimension: 3",  # the robot world frame (mm), not an anatomical space
-        f"sizes: {' '.join(str(int(n)) for n in shape)}",
+        f"sizes: {' '.join(str(int(n)) for n in shape[::-1])}",
         f"space directions: {directions}",
         "kinds: domain domain domain",
         "endian: little",
@@ -55,9 +57,9 @@ def write_nrrd(path: str | Path, data: np.ndarray, spacing: tuple[float, float, 
         raise ValueError(f"NRRD writer needs a 3D array, got shape {data.shape}")
     sp = (float(spacing),) * 3 if np.isscalar(spacing) else tuple(float(s) for s in spacing)  # type: ignore[arg-type]
     header = nrrd_header(data.shape, sp, origin, encoding, content)
-    payload = np.asarray(data, dtype=np.uint8).tobytes(order="F")
+    payload = np.ascontiguousarray(data, dtype=np.uint8).tobytes()
     if encoding == "gzip":
-        payload = gzip.compress(payload, compresslevel=6)
+        payload = gzip.compress(payload, compresslevel=1)  # binary volumes compress well even at 1
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "wb") as f:
@@ -96,7 +98,7 @@ def parse_header(text: str) -> dict[str, object]:
 
 
 def read_nrrd(path: str | Path) -> tuple[np.ndarray, dict[str, object]]:
-    """Read a file written by :func:`write_nrrd`: (array indexed [x, y, z], header fields)."""
+    """(array indexed [x, y, z], header fields); ``header['spacing']`` is then (sx, sy, sz)."""
     raw = Path(path).read_bytes()
     end = raw.find(b"\n\n")
     if end < 0:
@@ -112,4 +114,9 @@ def read_nrrd(path: str | Path) -> tuple[np.ndarray, dict[str, object]]:
         raise ValueError(f"{path}: NRRD encoding {header.get('encoding')!r} not supported")
     sizes = header["sizes"]
     data = np.frombuffer(payload, dtype=dtype, count=int(np.prod(sizes))).reshape(sizes, order="F")  # type: ignore[arg-type]
+    if "space directions" in header:  # file axes -> world x, y, z (a view, no copy)
+        world_axis = np.argmax(np.abs(header["space directions"]), axis=1)  # type: ignore[arg-type]
+        order = [int(np.flatnonzero(world_axis == w)[0]) for w in range(3)]
+        data = data.transpose(order)
+        header["spacing"] = tuple(header["spacing"][k] for k in order)  # type: ignore[index]
     return data, header

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+
 from dopus_common import screen
 from dopus_common.config import ConfigError, param, validate
 

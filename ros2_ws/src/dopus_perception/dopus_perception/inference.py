@@ -7,8 +7,9 @@ channels_last. Measured on the 2-core AMX CPU here (``benchmarks/bench_segmentat
 speed is ``inductor_bf16`` < ``jit_bf16`` < ``eager_bf16`` < ``inductor_fp32`` < ``eager_fp32``;
 see docs/perception/README.md for the figures and the mask agreement with fp32.
 
-The recurrent state is a flat tuple of tensors in the backend's dtype and layout; the pipeline's state
-outputs are kept channels_last so that compiled graphs see the same strides on every call.
+The recurrent state is a flat tuple of fp32 channels_last tensors for every backend (the ConvGRU blends
+in the state's dtype while its convolutions run in the weights' dtype); the pipeline returns it
+channels_last so that compiled graphs see the same strides on every call.
 """
 
 from __future__ import annotations
@@ -126,9 +127,9 @@ class InferenceRunner:
         self._pipeline = Pipeline(model, torch.float32 if self.spec.autocast else self.spec.dtype).eval()
         example = torch.zeros(1, 2, *self.input_size, dtype=torch.uint8, device=self.device)
         state = model.init_state(example.float()) if self.recurrent else None
+        # fp32 state for every backend: see models.convgru (the blend is not rounded to bf16 each frame)
         self._zero_state: tuple[torch.Tensor, ...] = (
-            tuple(s.to(self.spec.dtype if not self.spec.autocast else torch.float32).contiguous(memory_format=CL)
-                  for s in state) if state is not None else ()
+            tuple(s.float().contiguous(memory_format=CL) for s in state) if state is not None else ()
         )
         self._fn = self._build(example)
         self._warm_up(example)

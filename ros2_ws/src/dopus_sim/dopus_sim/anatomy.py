@@ -167,6 +167,7 @@ class Volunteer:
     vessels: dict[str, VesselPath] = field(repr=False, default_factory=dict)
     _scatter: np.ndarray | None = field(repr=False, default=None)
     _texture: np.ndarray | None = field(repr=False, default=None)
+    _offsets: np.ndarray | None = field(repr=False, default=None)
 
     # --- arm surface (mm) --------------------------------------------------------------------------
     def semi_axes_mm(self, x_mm: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
@@ -202,6 +203,7 @@ class Volunteer:
         """Fat thickness at x and normalised lateral position eta_y = y / (a·rho) in [-1, 1]."""
         c1, c2 = self.fat_coeffs
         base = np.interp(x_mm, self.xs_mm, self.fat_mm)
+        base = float(base) if np.ndim(base) == 0 else base   # a Python float keeps float32 arrays float32
         return base * (1.0 + c1 * eta_y + c2 * (2 * eta_y * eta_y - 1))
 
     # --- public API in metres --------------------------------------------------------------------
@@ -291,6 +293,14 @@ class Volunteer:
             n = int(np.prod(SCATTER_SHAPE))
             self._scatter = rng.standard_normal((n, 2), dtype=np.float32) * np.float32(np.sqrt(0.5))
         return self._scatter
+
+    @property
+    def scatter_offsets(self) -> np.ndarray:
+        """Random (y, z) cell offsets of each x layer of the scatterer lattice, (2048, 2) int32."""
+        if self._offsets is None:
+            rng = np.random.default_rng([self.seed, 103])
+            self._offsets = rng.integers(0, 1 << 16, size=(2048, 2)).astype(np.int32)
+        return self._offsets
 
     @property
     def texture_field(self) -> np.ndarray:

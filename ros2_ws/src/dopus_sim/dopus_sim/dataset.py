@@ -16,16 +16,16 @@ a complete file is skipped on the next run (resumable).
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterator
 
 import cv2
 import h5py
 import numpy as np
+
 from dopus_common import screen as geo
 from dopus_common.progress import Progress
-
 from dopus_sim.anatomy import BRANCHES, BUILTIN_IDS, make_volunteer
 from dopus_sim.config import RenderConfig
 from dopus_sim.sweep import SweepFrame, SweepPlan, sweep_frames

@@ -9,8 +9,8 @@ Per pixel the scanner estimates the mean axial velocity of the echoes (autocorre
 - Power is blurred by the colour resolution; a pixel is coloured where the power times the colour
   gain passes the display threshold, so at high gain colour blooms past the walls and thermal noise
   speckles the box with colour.
-- Estimator noise shrinks with ensemble length and SNR; the estimate wraps at the Nyquist velocity
-  (the velocity scale): aliasing.
+- Estimator noise grows with the flow's spectral spread and shrinks with ensemble length and SNR; the
+  estimate wraps at the Nyquist velocity (the velocity scale): aliasing.
 - Flash: when the probe moves, tissue clutter (``clutter_db`` above blood) moves too. Axial tissue
   motion leaks through the wall filter and motion across the beam decorrelates the clutter; both give
   colour over echogenic tissue.
@@ -27,7 +27,7 @@ import numpy as np
 
 from dopus_sim.anatomy import ARTERY, Volunteer
 from dopus_sim.config import RenderConfig
-from dopus_sim.vessels import Grid, VesselCut, vein_collapse  # noqa: F401  (re-exported for tests)
+from dopus_sim.vessels import Grid, VesselCut
 
 DISPLAY_K = 10.0           # lumen-centre power above the display threshold at 0 dB colour gain
 NOISE_POWER = 0.004        # thermal Doppler noise power (blood-power units) at 0 dB colour gain
@@ -105,45 +105,91 @@ def wrap(v: np.ndarray, nyquist: float) -> np.ndarray:
     return np.mod(v + nyquist, 2.0 * nyquist) - nyquist
 
 
-def colour_flow(vol: Volunteer, cfg: RenderConfig, cuts: list[VesselCut], pts: np.ndarray,
-                box: tuple[slice, slice], beam: np.ndarray, origin_mm: np.ndarray, time_s: float,
-                gain_amp: np.ndarray, tissue_echo: np.ndarray, motion: ProbeMotion,
-                rng: np.random.Generator, ds_du_mm: tuple[float, float]) -> np.ndarray:
+@dataclass(frozen=True)
+class ColourScene:
+    """What colour flow needs of the frame: tissue points, colour box, beam, echo gains, grid spacing."""
+
+    pts: np.ndarray            # (H, W, 3) undeformed tissue points, mm
+    box: tuple[slice, slice]   # colour box rows, cols
+    beam: np.ndarray
+    origin_mm: np.ndarray
+    gain_amp: np.ndarray       # (H, W) two-way amplitude factor (attenuation, coupling)
+    tissue_echo: np.ndarray    # (H, W) tissue echogenicity (clutter strength)
+    spacing_mm: tuple[float, float]   # (axial, lateral) grid spacing
+
+
+def colour_flow(vol: Volunteer, cfg: RenderConfig, cuts: list[VesselCut], scene: ColourScene, time_s: float,
+                motion: ProbeMotion, rng: np.random.Generator) -> np.ndarray:
     """Colour code (H, W) uint8 over the grid: 0 outside colour, else 128 + 127·v/v_N (rounded)."""
-    shape = pts.shape[:2]
-    code = np.zeros(shape, dtype=np.uint8)
-    rows, cols = box
-    blood, vel = flow_maps(vol, cuts, beam, time_s, shape)
-    blood, vel = blood[rows, cols], vel[rows, cols]
-    g2 = gain_amp[rows, cols] ** 2
-    vn, vc = cfg.velocity_scale_cm_s, cfg.wall_filter_cm_s
-    power = blood * g2 * wall_filter(vel, vc)
-    sig = (cfg.colour_resolution_mm / ds_du_mm[0], cfg.colour_resolution_mm / ds_du_mm[1])
-    p_s = cv2.GaussianBlur(power, (0, 0), sigmaX=sig[1], sigmaY=sig[0])
-    pv_s = cv2.GaussianBlur(power * vel, (0, 0), sigmaX=sig[1], sigmaY=sig[0])
-    v_est = pv_s / np.maximum(p_s, 1e-9)
-    flash_p, flash_v = _flash(cfg, pts[rows, cols], origin_mm, beam, motion, tissue_echo[rows, cols] * g2)
+    code = np.zeros(scene.pts.shape[:2], dtype=np.uint8)
+    rows, cols = scene.box
+    g2 = scene.gain_amp[rows, cols] ** 2
+    sig = (cfg.colour_resolution_mm / scene.spacing_mm[0], cfg.colour_resolution_mm / scene.spacing_mm[1])
+    p_blood, v_blood = _blood_power(vol, cfg, cuts, scene, time_s, g2, sig)
+    p_flash, v_flash = _flash(cfg, scene.pts[rows, cols], scene.origin_mm, scene.beam, motion,
+                              scene.tissue_echo[rows, cols] * g2)
     k = DISPLAY_K * 10.0 ** (cfg.colour_gain_db / 10.0)
-    total = p_s + flash_p
-    cand = total * k > 1.0
-    mean_v = np.where(flash_p > p_s, flash_v, v_est)[cand]
-    snr = total[cand] / NOISE_POWER
-    sigma_v = vn * (0.3 + 0.5 / np.sqrt(snr)) / np.sqrt(cfg.doppler_ensemble)
-    v_out = np.zeros(p_s.shape, dtype=np.float32)
-    v_out[cand] = wrap(mean_v + sigma_v * rng.standard_normal(mean_v.shape, dtype=np.float32), vn)
-    signal = cand & (np.abs(v_out) >= 0.3 * vc)
-    # thermal noise: exponential power, displayed where it passes the threshold (at random velocity)
-    p_noise = float(np.exp(-1.0 / (k * NOISE_POWER)))
-    u = rng.random(p_s.shape, dtype=np.float32)
-    noisy = (u < p_noise) & ~signal
-    if noisy.any():
-        v_out[noisy] = (u[noisy] / p_noise * 2.0 - 1.0) * vn
-    show = (signal | noisy) & (gain_amp[rows, cols] > 0)
-    c = np.clip(np.rint(v_out / vn * 127.0), -127, 127).astype(np.int16)
+    v_out, signal = _estimate(cfg, p_blood, v_blood, p_flash, v_flash, k, rng, sig)
+    noisy = _thermal_noise(cfg, k, rng, signal, v_out)
+    show = (signal | noisy) & (scene.gain_amp[rows, cols] > 0)
+    c = np.clip(np.rint(v_out * (127.0 / cfg.velocity_scale_cm_s)), -127, 127).astype(np.int16)
     if cfg.invert_colour:
         c = -c
     code[rows, cols] = np.where(show, c + 128, 0).astype(np.uint8)
     return code
+
+
+def _blood_power(vol: Volunteer, cfg: RenderConfig, cuts: list[VesselCut], scene: ColourScene, time_s: float,
+                 g2: np.ndarray, sig: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """Wall-filtered blood power, blurred by the colour resolution, and its power-weighted velocity."""
+    rows, cols = scene.box
+    blood, vel = flow_maps(vol, cuts, scene.beam, time_s, scene.pts.shape[:2])
+    blood, vel = blood[rows, cols], vel[rows, cols]
+    power = blood * g2 * wall_filter(vel, cfg.wall_filter_cm_s)
+    p_s = cv2.GaussianBlur(power, (0, 0), sigmaX=sig[1], sigmaY=sig[0])
+    pv_s = cv2.GaussianBlur(power * vel, (0, 0), sigmaX=sig[1], sigmaY=sig[0])
+    return p_s, pv_s / np.maximum(p_s, 1e-9)
+
+
+def _estimate(cfg: RenderConfig, p_blood: np.ndarray, v_blood: np.ndarray, p_flash: np.ndarray,
+              v_flash: np.ndarray, k: float, rng: np.random.Generator, sig: tuple[float, float]
+              ) -> tuple[np.ndarray, np.ndarray]:
+    """Velocity estimate (aliased) where the power passes the display threshold; the shown mask."""
+    vn = cfg.velocity_scale_cm_s
+    total = p_blood + p_flash
+    cand = total * k > 1.0
+    v_out = np.zeros(total.shape, dtype=np.float32)
+    if not cand.any():
+        return v_out, cand
+    flash = (p_flash > p_blood)[cand]
+    mean_v = np.where(p_flash > p_blood, v_flash, v_blood)[cand]
+    snr = total[cand] / NOISE_POWER
+    # autocorrelation estimator: spread of the flow spectrum over sqrt(ensemble), plus a low-SNR phase term;
+    # decorrelating clutter (flash) has a broad spectrum: a mosaic of velocities
+    n = cfg.doppler_ensemble
+    sigma_v = (0.5 + 0.15 * np.abs(mean_v)) / np.sqrt(n / 4.0) + vn * 0.3 / np.sqrt(n * snr)
+    sigma_v = np.where(flash, 0.25 * vn, sigma_v)
+    v_out[cand] = wrap(mean_v + sigma_v * _correlated_noise(rng, total.shape, sig)[cand], vn)
+    return v_out, cand & (np.abs(v_out) >= 0.3 * cfg.wall_filter_cm_s)
+
+
+def _thermal_noise(cfg: RenderConfig, k: float, rng: np.random.Generator, signal: np.ndarray,
+                   v_out: np.ndarray) -> np.ndarray:
+    """Thermal noise: exponential power; shown where it passes the threshold, at a random velocity."""
+    p_noise = float(np.exp(-1.0 / (k * NOISE_POWER)))
+    u = rng.random(signal.shape, dtype=np.float32)
+    noisy = (u < p_noise) & ~signal
+    if noisy.any():
+        v_out[noisy] = (u[noisy] / p_noise * 2.0 - 1.0) * cfg.velocity_scale_cm_s
+    return noisy
+
+
+def _correlated_noise(rng: np.random.Generator, shape: tuple[int, int], sigma_px: tuple[float, float]
+                      ) -> np.ndarray:
+    """Unit-variance Gaussian noise correlated over the colour resolution (estimates share samples)."""
+    white = rng.standard_normal(shape, dtype=np.float32)
+    smooth = cv2.GaussianBlur(white, (0, 0), sigmaX=sigma_px[1], sigmaY=sigma_px[0])
+    return smooth / max(float(smooth.std()), 1e-6)
 
 
 def _flash(cfg: RenderConfig, pts: np.ndarray, origin_mm: np.ndarray, beam: np.ndarray, motion: ProbeMotion,

@@ -24,31 +24,53 @@ from dopus_sim.tissue import ALPHA_TGC
 
 DISPLAY_TOP_DB = 41.0       # display maximum above the mean speckle intensity of echogenicity 1
 PSF_BANDS = 12
-_SKEW = np.array([[1.0, 0.0, 0.0], [0.37, 1.0, 0.0], [0.23, 0.0, 1.0]], dtype=np.float32)
+
+
+def _lattice_sample(vol: Volunteer, gx: np.ndarray, gy: np.ndarray, gz: np.ndarray) -> np.ndarray:
+    """Complex64 scatterers at lattice coordinates: nearest in (y, z), linear in x (variance kept).
+
+    Each x layer of the lattice is a (y, z) plane of the periodic field shifted by its own random
+    offset, so the pattern never repeats along the arm.
+    """
+    nx, ny, nz = SCATTER_SHAPE
+    offsets = vol.scatter_offsets
+    layers = len(offsets)
+    fx = np.floor(gx)
+    w = gx - fx
+    l0 = fx.astype(np.int32) & (layers - 1)
+    l1 = (l0 + 1) & (layers - 1)
+    iy = np.rint(gy).astype(np.int32)
+    iz = np.rint(gz).astype(np.int32)
+    field = vol.scatter_field.view(np.complex64).ravel()
+
+    def at(layer: np.ndarray) -> np.ndarray:
+        oy, oz = np.take(offsets[:, 0], layer), np.take(offsets[:, 1], layer)
+        idx = (layer & (nx - 1)) * (ny * nz) + ((iy + oy) & (ny - 1)) * nz + ((iz + oz) & (nz - 1))
+        return np.take(field, idx)
+
+    lo, hi = at(l0), at(l1)
+    # linear interpolation between independent samples lowers the variance by w² + (1-w)²: undo it
+    norm = 1.0 / np.sqrt(w * w + (1.0 - w) * (1.0 - w))
+    return (lo + (hi - lo) * w) * norm
 
 
 def scatterers(vol: Volunteer, pts: np.ndarray) -> np.ndarray:
-    """Complex scatterer amplitude (..., 2) float32 at tissue points (..., 3) mm (fixed in the tissue).
+    """Complex scatterer amplitude (complex64, shape pts.shape[:-1]) at tissue points (..., 3) mm.
 
-    The lattice is sampled nearest-neighbour across the plane (cells of 0.2 mm, below the PSF width)
-    and linearly along x, the elevational direction of a transverse scan, so that the speckle
-    decorrelates smoothly over one 0.5 mm cell of elevational motion.
+    The lattice is fixed in the tissue: sampled nearest-neighbour across the plane (cells of 0.2 mm,
+    below the PSF width) and linearly along x, the elevational direction of a transverse scan, so that
+    the speckle decorrelates smoothly over one 0.5 mm cell of elevational motion.
     """
-    nx, ny, nz = SCATTER_SHAPE
-    g = (pts @ _SKEW.T) * (1.0 / np.asarray(SCATTER_SPACING_MM, dtype=np.float32))
-    gx = g[..., 0]
-    fx = np.floor(gx)
-    w = (gx - fx)[..., None]
-    ix0 = fx.astype(np.int32) & (nx - 1)
-    ix1 = (ix0 + 1) & (nx - 1)
-    yz = (np.rint(g[..., 1]).astype(np.int32) & (ny - 1)) * nz + (np.rint(g[..., 2]).astype(np.int32) & (nz - 1))
-    f = vol.scatter_field
-    lo = f[ix0 * (ny * nz) + yz]
-    hi = f[ix1 * (ny * nz) + yz]
-    lo += (hi - lo) * w
-    # linear interpolation between independent samples lowers the variance by w² + (1-w)²: undo it
-    lo *= 1.0 / np.sqrt(w * w + (1.0 - w) * (1.0 - w))
-    return lo
+    inv = 1.0 / np.asarray(SCATTER_SPACING_MM, dtype=np.float32)
+    return _lattice_sample(vol, pts[..., 0] * inv[0], pts[..., 1] * inv[1], pts[..., 2] * inv[2])
+
+
+def scatterers_on_plane(vol: Volunteer, base: np.ndarray, along: np.ndarray, beam: np.ndarray) -> np.ndarray:
+    """As :func:`scatterers` for points ``base[col] + along[row, col] · beam`` (cheaper: affine)."""
+    inv = 1.0 / np.asarray(SCATTER_SPACING_MM, dtype=np.float64)
+    g0 = (base * inv).astype(np.float32)
+    gb = (beam * inv).astype(np.float32)
+    return _lattice_sample(vol, *[g0[None, :, k] + along * gb[k] for k in range(3)])
 
 
 def _gauss(sigma_px: float) -> np.ndarray:
@@ -93,14 +115,12 @@ def transmission(alpha: np.ndarray, s_mm: np.ndarray, frequency_mhz: float) -> n
     return np.power(np.float32(10.0), loss_db * np.float32(-1.0 / 20.0)).astype(np.float32)
 
 
-def iq_field(vol: Volunteer, pts: np.ndarray, echo: np.ndarray, specular: np.ndarray,
-             gain: np.ndarray) -> np.ndarray:
-    """Pre-PSF IQ field (H, W, 2): scatterers weighted by sqrt(echo), plus specular, times ``gain``."""
-    field = scatterers(vol, pts)
-    field *= np.sqrt(echo)[..., None]
-    field[..., 0] += specular
-    field *= gain[..., None]
-    return field
+def iq_field(scat: np.ndarray, echo: np.ndarray, specular: np.ndarray, gain: np.ndarray) -> np.ndarray:
+    """Pre-PSF IQ field (H, W, 2) float32: scatterers (complex64) times sqrt(echo), plus specular, times gain."""
+    field = scat * np.sqrt(echo)
+    field += specular
+    field *= gain
+    return field.view(np.float32).reshape(*field.shape, 2)
 
 
 def noise_sigma(cfg: RenderConfig, vol: Volunteer, s_mm: np.ndarray) -> np.ndarray:
@@ -109,20 +129,42 @@ def noise_sigma(cfg: RenderConfig, vol: Volunteer, s_mm: np.ndarray) -> np.ndarr
     return (np.sqrt(vol.echo_muscle) * 10.0 ** ((cfg.noise_db + tgc_db) / 20.0)).astype(np.float32)
 
 
-def envelope(field: np.ndarray, psf: PsfBands, noise_rows: np.ndarray | None,
-             rng: np.random.Generator | None) -> np.ndarray:
-    """|PSF * field + noise| (H, W) float32."""
+class NoiseBank:
+    """Unit complex Gaussian noise, twice the frame in each direction; a frame takes a seeded window.
+
+    Cheaper than drawing fresh normals for every pixel of every frame, and still deterministic.
+    """
+
+    def __init__(self, shape: tuple[int, int], seed: int = 12345) -> None:
+        h, w = shape
+        rng = np.random.default_rng(seed)
+        self.shape = shape
+        self.bank = rng.standard_normal((2 * h, 2 * w, 2), dtype=np.float32) * np.float32(np.sqrt(0.5))
+
+    def window(self, rng: np.random.Generator) -> np.ndarray:
+        h, w = self.shape
+        oy, ox = int(rng.integers(0, h)), int(rng.integers(0, w))
+        return self.bank[oy:oy + h, ox:ox + w]
+
+
+def envelope(field: np.ndarray, psf: PsfBands, noise_rows: np.ndarray | None = None,
+             noise: np.ndarray | None = None) -> np.ndarray:
+    """|PSF * field + noise_rows · noise| (H, W) float32; ``noise`` is unit complex noise (H, W, 2)."""
     out = psf.apply(field)
-    if noise_rows is not None and rng is not None:
-        out += rng.standard_normal(out.shape, dtype=np.float32) * (noise_rows * np.float32(np.sqrt(0.5)))[
-            :, None, None]
+    if noise_rows is not None and noise is not None:
+        out += noise * noise_rows[:, None, None]
     return cv2.magnitude(np.ascontiguousarray(out[..., 0]), np.ascontiguousarray(out[..., 1]))
 
 
 def log_compress(env: np.ndarray, cfg: RenderConfig) -> np.ndarray:
-    """Envelope -> 8-bit display: 20·log10, gain, ``dynamic_range_db`` mapped onto 0..255."""
+    """Envelope -> 8-bit display: 20·log10, gain, ``dynamic_range_db`` mapped onto 0..255.
+
+    Like a scanner's display processing, the log image is lightly smoothed (sigma 0.6 px) before the
+    grey map, which softens the black pits of envelope nulls.
+    """
     power = np.maximum(env * env, np.float32(1e-12))
     db = cv2.log(power) * np.float32(10.0 / np.log(10.0))
+    db = cv2.GaussianBlur(db, (3, 3), 0.6)
     scale = 255.0 / cfg.dynamic_range_db
     offset = (cfg.dynamic_range_db - DISPLAY_TOP_DB + cfg.gain_db) * scale
     grey = db * np.float32(scale) + np.float32(offset)

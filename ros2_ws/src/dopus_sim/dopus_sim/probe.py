@@ -24,8 +24,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from dopus_common.screen import IMAGE_DEPTH_MM, IMAGE_WIDTH_MM
 
+from dopus_common.screen import IMAGE_DEPTH_MM, IMAGE_WIDTH_MM
 from dopus_sim.anatomy import Volunteer
 from dopus_sim.config import RenderConfig
 
@@ -195,12 +195,18 @@ def depth_jacobian(s_mm: float, gap: float, indent: float, lam: float) -> float:
     return 1.0 + indent / lam * float(np.exp(-sp / lam))
 
 
-def tissue_points(plane: ImagePlane, contact: Contact, cols: np.ndarray, s_mm: np.ndarray
-                  ) -> tuple[np.ndarray, np.ndarray]:
-    """Undeformed world points (H, W, 3) mm of image pixels at depths ``s_mm`` (H,) in columns ``cols``.
+@dataclass(frozen=True)
+class TissueGrid:
+    """Undeformed tissue points of image pixels: ``pts = base[col] + along[row, col] · beam``."""
 
-    Returns the points and a boolean (H, W) map: True where the pixel lies in tissue (not gel/air).
-    """
+    pts: np.ndarray      # (H, W, 3) float32 mm
+    inside: np.ndarray   # (H, W) bool: in tissue (not gel or air)
+    base: np.ndarray     # (W, 3) face point of each column, mm
+    along: np.ndarray    # (H, W) float32 distance along the beam from the face point, mm
+
+
+def tissue_grid(plane: ImagePlane, contact: Contact, cols: np.ndarray, s_mm: np.ndarray) -> TissueGrid:
+    """Undeformed world points of image pixels at depths ``s_mm`` (H,) in columns ``cols``."""
     sub = Contact(contact.u_mm[cols], contact.skin_mm[cols], contact.indent_mm[cols], contact.gap_mm[cols],
                   contact.coupling[cols], contact.pressure_kpa[cols])
     d, inside = undeformed_depth(s_mm[:, None], sub, plane.compression_mm)
@@ -208,4 +214,30 @@ def tissue_points(plane: ImagePlane, contact: Contact, cols: np.ndarray, s_mm: n
     along = (g[None, :] + d).astype(np.float32)
     base = plane.origin_mm[None, :] + sub.u_mm[:, None] * plane.lateral[None, :]
     pts = base[None, :, :].astype(np.float32) + along[:, :, None] * plane.beam.astype(np.float32)
-    return pts, inside & np.isfinite(sub.skin_mm)[None, :]
+    return TissueGrid(pts, inside & np.isfinite(sub.skin_mm)[None, :], base, along)
+
+
+def tissue_points(plane: ImagePlane, contact: Contact, cols: np.ndarray, s_mm: np.ndarray
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """Undeformed world points (H, W, 3) mm of image pixels at depths ``s_mm`` (H,) in columns ``cols``.
+
+    Returns the points and a boolean (H, W) map: True where the pixel lies in tissue (not gel/air).
+    """
+    grid = tissue_grid(plane, contact, cols, s_mm)
+    return grid.pts, grid.inside
+
+
+def from_image_frame(rotation_image: np.ndarray) -> np.ndarray:
+    """Probe rotation (lateral, elevation, beam) from the robot's image frame (x lateral, y depth, z normal).
+
+    ``dopus_control`` publishes the calibrated image frame: x = lateral, y = beam (depth), z = x × y =
+    -elevation. The position (face centre) is the same in both conventions.
+    """
+    r = np.asarray(rotation_image, dtype=float)
+    return np.column_stack([r[:, 0], -r[:, 2], r[:, 1]])
+
+
+def to_image_frame(rotation: np.ndarray) -> np.ndarray:
+    """Inverse of :func:`from_image_frame`: the image-frame rotation (x lateral, y depth, z normal)."""
+    r = np.asarray(rotation, dtype=float)
+    return np.column_stack([r[:, 0], r[:, 2], -r[:, 1]])

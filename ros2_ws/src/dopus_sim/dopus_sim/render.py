@@ -9,18 +9,28 @@ blended with grey). The label is computed exactly on the pane's own pixel grid.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from typing import Any
 
 import cv2
 import numpy as np
-from dopus_common import screen as geo
 
+from dopus_common import screen as geo
 from dopus_sim.anatomy import ARTERY, Volunteer
 from dopus_sim.config import RenderConfig, check_render_config
-from dopus_sim.doppler import ProbeMotion, colour_box, colour_flow, colour_lut
-from dopus_sim.imaging import PsfBands, envelope, iq_field, log_compress, noise_sigma, transmission
-from dopus_sim.probe import DEPTH_MM, WIDTH_MM, Contact, ImagePlane, contact_state, tissue_points
+from dopus_sim.doppler import ColourScene, ProbeMotion, colour_box, colour_flow, colour_lut
+from dopus_sim.imaging import (
+    NoiseBank,
+    PsfBands,
+    envelope,
+    iq_field,
+    log_compress,
+    noise_sigma,
+    scatterers_on_plane,
+    transmission,
+)
+from dopus_sim.probe import DEPTH_MM, WIDTH_MM, Contact, ImagePlane, contact_state, tissue_grid, tissue_points
 from dopus_sim.screen_render import compose_panes, draw_status, static_chrome
 from dopus_sim.tissue import ALPHA_DB_CM_MHZ, TissueMaps, specular_lobe, tissue_maps
 from dopus_sim.vessels import WALL_MM, Grid, VesselCut, cut_all
@@ -83,6 +93,7 @@ class Renderer:
         self.chrome = static_chrome(c, self.lut)
         self.box = colour_box(c, self.grid)
         self.pane_size = (geo.PANE_WIDTH, geo.PANE_HEIGHT)
+        self.noise = NoiseBank(self.grid.shape)
 
     # --- frame ---------------------------------------------------------------------------------
     def render(self, volunteer: Volunteer, pose: Pose | Sequence[np.ndarray], force_n: float, time_s: float,
@@ -92,32 +103,36 @@ class Renderer:
         plane = ImagePlane.from_pose(volunteer, position, rotation, force_n)
         contact = contact_state(volunteer, plane, self.grid.u_mm, self.cfg)
         screen = self.chrome.copy()
+        self._status(screen, volunteer, plane, contact, time_s)
         if contact.coupling.max() <= 0.0:
             empty = np.zeros((geo.PANE_HEIGHT, geo.PANE_WIDTH), dtype=np.uint8)
-            meta = self._meta(volunteer, plane, contact, time_s, [])
-            self._status(screen, volunteer, plane, contact, time_s)
-            return RenderResult(screen, empty, empty.astype(bool), meta)
-        pts, inside = tissue_points(plane, contact, np.arange(len(self.grid.u_mm)), self.grid.s_mm)
-        maps = tissue_maps(volunteer, pts, inside, plane.beam)
-        cuts = cut_all(volunteer, plane, contact, self.grid, lambda r, c: pts[r, c], time_s)
-        _vessel_overrides(volunteer, maps, cuts)
-        gain = transmission(maps.alpha, self.grid.s_mm, self.cfg.frequency_mhz)
-        gain *= contact.coupling.astype(np.float32)[None, :]
-        rng = _frame_rng(volunteer, time_s)
-        field_iq = iq_field(volunteer, pts, maps.echo, maps.specular, gain)
-        env = envelope(field_iq, self.psf, noise_sigma(self.cfg, volunteer, self.grid.s_mm), rng)
-        bmode = log_compress(env, self.cfg)
-        ds_du = (float(self.grid.s_mm[1] - self.grid.s_mm[0]), float(self.grid.u_mm[1] - self.grid.u_mm[0]))
-        code = colour_flow(volunteer, self.cfg, cuts, pts, self.box, plane.beam, plane.origin_mm, time_s, gain,
-                           maps.echo, motion or ProbeMotion.still(), rng, ds_du)
+            return RenderResult(screen, empty, empty.astype(bool), self._meta(volunteer, plane, contact, time_s, []))
+        bmode, code, env, cuts = self._form_image(volunteer, plane, contact, time_s, motion or ProbeMotion.still())
         bmode_pane = cv2.resize(bmode, self.pane_size, interpolation=cv2.INTER_LINEAR)
         code_pane = cv2.resize(code, self.pane_size, interpolation=cv2.INTER_NEAREST)
         mask = compose_panes(screen, bmode_pane, code_pane, self.lut)
         label, label_cuts = self.label(volunteer, plane, time_s)
-        self._status(screen, volunteer, plane, contact, time_s)
         meta = self._meta(volunteer, plane, contact, time_s, cuts, label_cuts)
         return RenderResult(screen, label, mask, meta, env if keep_envelope else None,
                             bmode if keep_envelope else None)
+
+    def _form_image(self, volunteer: Volunteer, plane: ImagePlane, contact: Contact, time_s: float,
+                    motion: ProbeMotion) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[VesselCut]]:
+        """B-mode (uint8), colour codes, envelope and vessel cuts on the internal grid."""
+        tg = tissue_grid(plane, contact, np.arange(len(self.grid.u_mm)), self.grid.s_mm)
+        maps = tissue_maps(volunteer, tg.pts, tg.inside, plane.beam)
+        cuts = cut_all(volunteer, plane, contact, self.grid, lambda r, c: tg.pts[r, c], time_s)
+        _vessel_overrides(volunteer, maps, cuts)
+        gain = transmission(maps.alpha, self.grid.s_mm, self.cfg.frequency_mhz)
+        gain *= contact.coupling.astype(np.float32)[None, :]
+        rng = _frame_rng(volunteer, time_s)
+        scat = scatterers_on_plane(volunteer, tg.base, tg.along, plane.beam)
+        env = envelope(iq_field(scat, maps.echo, maps.specular, gain), self.psf,
+                       noise_sigma(self.cfg, volunteer, self.grid.s_mm), self.noise.window(rng))
+        spacing = (float(self.grid.s_mm[1] - self.grid.s_mm[0]), float(self.grid.u_mm[1] - self.grid.u_mm[0]))
+        scene = ColourScene(tg.pts, self.box, plane.beam, plane.origin_mm, gain, maps.echo, spacing)
+        code = colour_flow(volunteer, self.cfg, cuts, scene, time_s, motion, rng)
+        return log_compress(env, self.cfg), code, env, cuts
 
     def label(self, volunteer: Volunteer, plane: ImagePlane, time_s: float) -> tuple[np.ndarray, list[VesselCut]]:
         """Exact artery label (733, 497) uint8 on the pane grid, zero in columns without coupling."""
@@ -184,6 +199,13 @@ def renderer_for(cfg: RenderConfig | None = None) -> Renderer:
     if key not in _RENDERERS:
         _RENDERERS[key] = Renderer(cfg)
     return _RENDERERS[key]
+
+
+def artery_label(volunteer: Volunteer, pose: Pose | Sequence[np.ndarray], force_n: float, time_s: float,
+                 cfg: RenderConfig | None = None) -> np.ndarray:
+    """The exact artery label (733, 497) uint8 for a probe pose, force and time, without rendering."""
+    plane = ImagePlane.from_pose(volunteer, pose[0], pose[1], force_n)
+    return renderer_for(cfg).label(volunteer, plane, time_s)[0]
 
 
 def render(volunteer: Volunteer, pose: Pose | Sequence[np.ndarray], force_n: float, time_s: float,

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import cv2
 import numpy as np
-from dopus_common import screen as geo
 
+from dopus_common import screen as geo
 from dopus_sim.config import RenderConfig
 
 BG = (24, 22, 20)

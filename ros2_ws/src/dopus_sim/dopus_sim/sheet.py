@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import cv2
 import numpy as np
-from dopus_common import screen as geo
 
+from dopus_common import screen as geo
 from dopus_sim.anatomy import Volunteer
 from dopus_sim.config import RenderConfig
 from dopus_sim.probe import probe_pose_over_artery

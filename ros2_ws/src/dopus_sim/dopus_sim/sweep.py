@@ -9,8 +9,8 @@ little, as with a hand-held or compliant-controlled probe.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import Iterator
 
 import numpy as np
 

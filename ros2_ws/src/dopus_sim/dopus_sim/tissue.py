@@ -39,8 +39,8 @@ def _linear(vol: Volunteer, table: np.ndarray, x0: float) -> tuple[float, float]
 
 def specular_lobe(cos_inc: np.ndarray, width_deg: float) -> np.ndarray:
     """exp(-(θ/width)²) with θ the incidence angle, via 1 - cos θ ≈ θ²/2."""
-    w = np.radians(width_deg)
-    return np.exp(-2.0 * (1.0 - cos_inc) / (w * w))
+    w = float(np.radians(width_deg))
+    return np.exp((cos_inc - 1.0) * (2.0 / (w * w)))
 
 
 def sample_texture(vol: Volunteer, pts: np.ndarray) -> np.ndarray:
@@ -91,7 +91,7 @@ def tissue_maps(vol: Volunteer, pts: np.ndarray, inside: np.ndarray, beam: np.nd
     r = np.sqrt(y * y + dz * dz)
     d_skin = r * (1.0 / rho - 1.0)
     eta = ya / rho
-    fat = vol.fat_thickness_mm(x0, eta).astype(np.float32)
+    fat = vol.fat_thickness_mm(x0, eta)
     fascia = vol.skin_mm + fat
     tex = _texture_map(vol, pts)
     in_skin = d_skin < vol.skin_mm
@@ -108,14 +108,15 @@ def tissue_maps(vol: Volunteer, pts: np.ndarray, inside: np.ndarray, beam: np.nd
     rs = slice(0, int(deep[0]) if len(deep) else d_skin.shape[0])
     # outward normal of the nested ellipses (skin, fascia, septa) and its incidence cosine
     ny, nz = ya[rs] / a[rs], zb[rs] / b[rs]
-    cos_inc = np.abs(ny * beam[1] + nz * beam[2]) / (np.sqrt(ny * ny + nz * nz) + 1e-9)
+    by, bz = float(beam[1]), float(beam[2])   # Python floats keep the arrays float32
+    cos_inc = np.abs(ny * by + nz * bz) / (np.sqrt(ny * ny + nz * nz) + 1e-9)
     spec[rs] = _interfaces(vol, d_skin[rs], fascia[rs], x0, tex[rs]) * specular_lobe(
         cos_inc, vol.specular_width_deg)
     _bones(vol, y, z, x0, beam, echo, alpha, spec)
-    outside = ~inside | (rho > 1.0)
-    echo[outside] = 0.0
-    alpha[outside] = ALPHA_DB_CM_MHZ["gel"]
-    spec[outside] = 0.0
+    keep = inside & (rho <= 1.0)
+    echo = np.where(keep, echo, np.float32(0.0))
+    alpha = np.where(keep, alpha, np.float32(ALPHA_DB_CM_MHZ["gel"]))
+    spec = np.where(keep, spec, np.float32(0.0))
     return TissueMaps(echo.astype(np.float32), alpha, spec.astype(np.float32))
 
 
@@ -140,11 +141,41 @@ def _interfaces(vol: Volunteer, d_skin: np.ndarray, fascia: np.ndarray, x0: floa
                 ) -> np.ndarray:
     """Coherent reflection amplitude (before the angle lobe) of skin entry, fascia and septa."""
     refl = vol.fascia_reflectivity
-    amp = 1.6 * refl * _line(d_skin - 0.1, 0.12) + refl * _line(d_skin - fascia)
+    amp = np.zeros_like(d_skin)
+    row_lo, row_hi = d_skin.min(axis=1), d_skin.max(axis=1)
+    patchy = np.clip(tex - 0.6, 0.0, None)
+    _add_line(amp, d_skin, 0.1, 0.12, 1.6 * refl, row_lo, row_hi)
+    _add_line(amp, d_skin, fascia, FASCIA_MM, refl, row_lo, row_hi)
     for depths, weight in zip(vol.septa_mm, (0.5, 0.4), strict=True):
         sept = fascia + float(np.interp(x0, vol.xs_mm, depths))
-        amp = amp + weight * refl * np.clip(tex - 0.6, 0.0, None) * _line(d_skin - sept)
+        _add_line(amp, d_skin, sept, FASCIA_MM, weight * refl, row_lo, row_hi, patchy)
     return amp
+
+
+def _add_line(amp: np.ndarray, d_skin: np.ndarray, centre: np.ndarray | float, sigma: float, weight: float,
+              row_lo: np.ndarray, row_hi: np.ndarray, modulation: np.ndarray | None = None) -> None:
+    """amp += weight · line(d_skin - centre), only on the rows the line can reach (in place)."""
+    c_lo, c_hi = float(np.min(centre)) - 2 * sigma, float(np.max(centre)) + 2 * sigma
+    rows = np.nonzero((row_hi >= c_lo) & (row_lo <= c_hi))[0]
+    if len(rows) == 0:
+        return
+    rs = slice(int(rows[0]), int(rows[-1]) + 1)
+    c = centre[rs] if isinstance(centre, np.ndarray) else centre
+    line = _line(d_skin[rs] - c, sigma) * weight
+    amp[rs] += line if modulation is None else line * modulation[rs]
+
+
+def _bone_box(y: np.ndarray, z: np.ndarray, cy: float, cz: float, ry: float, rz: float
+              ) -> tuple[slice, slice] | None:
+    """Rows and columns of the image near a bone section (found on a coarse subgrid, padded), or None."""
+    step = 8
+    ys, zs = y[::step, ::step], z[::step, ::step]
+    near = ((ys - cy) / (ry + 2.0)) ** 2 + ((zs - cz) / (rz + 2.0)) ** 2 < 1.0
+    if not near.any():
+        return None
+    rows, cols = np.nonzero(near.any(axis=1))[0], np.nonzero(near.any(axis=0))[0]
+    return (slice(max(int(rows[0]) - 1, 0) * step, (int(rows[-1]) + 2) * step),
+            slice(max(int(cols[0]) - 1, 0) * step, (int(cols[-1]) + 2) * step))
 
 
 def _bones(vol: Volunteer, y: np.ndarray, z: np.ndarray, x0: float, beam: np.ndarray, echo: np.ndarray,
@@ -155,20 +186,17 @@ def _bones(vol: Volunteer, y: np.ndarray, z: np.ndarray, x0: float, beam: np.nda
         if sec is None:
             continue
         cy, cz, ry, rz = sec
-        qy, qz = (y - cy) * (1.0 / ry), (z - cz) * (1.0 / rz)
-        rr2 = qy * qy + qz * qz
-        near = rr2 < 1.2
-        if not near.any():
+        box = _bone_box(y, z, cy, cz, ry, rz)
+        if box is None:
             continue
-        rws, cls = np.nonzero(near.any(axis=1))[0], np.nonzero(near.any(axis=0))[0]
-        box = (slice(rws[0], rws[-1] + 1), slice(cls[0], cls[-1] + 1))
-        qy, qz = qy[box], qz[box]
-        rr = np.sqrt(rr2[box])
+        qy, qz = (y[box] - cy) * (1.0 / ry), (z[box] - cz) * (1.0 / rz)
+        rr2 = qy * qy + qz * qz
+        rr = np.sqrt(rr2)
         inside = rr < 1.0
         depth_in = (1.0 - rr) * min(ry, rz)
         cortex = inside & (depth_in < CORTEX_MM)
         ny, nz = qy / ry, qz / rz
-        cos_inc = np.abs(ny * beam[1] + nz * beam[2]) / (np.sqrt(ny * ny + nz * nz) + 1e-9)
+        cos_inc = np.abs(ny * float(beam[1]) + nz * float(beam[2])) / (np.sqrt(ny * ny + nz * nz) + 1e-9)
         surface = _line(depth_in - 0.15, 0.15) * (0.35 + 0.65 * specular_lobe(cos_inc, 25.0))
         spec[box] += 4.0 * vol.fascia_reflectivity * np.where(rr < 1.05, surface, 0.0)
         e, a = echo[box], alpha[box]

@@ -13,12 +13,12 @@ cosine between the beam and the wall normal (for the specular wall echo).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
-from dopus_sim.anatomy import ARTERY, Volunteer, VesselPath
+from dopus_sim.anatomy import ARTERY, VesselPath, Volunteer
 from dopus_sim.probe import Contact, ImagePlane, depth_jacobian, image_depth
 
 WALL_MM = {ARTERY: 0.35, "vein": 0.15}
@@ -160,7 +160,10 @@ def _radii(volunteer: Volunteer, vessel: VesselPath, contact: Contact, time_s: f
     return r * ratio, r * (1.0 + 0.4 * (1.0 - ratio)), ratio
 
 
-def _cut_tube(volunteer, vessel, plane, contact, grid, points, time_s, c, t, arc, k, margin) -> VesselCut | None:
+def _cut_tube(volunteer: Volunteer, vessel: VesselPath, plane: ImagePlane, contact: Contact, grid: Grid,
+              points: PointsFn, time_s: float, c: np.ndarray, t: np.ndarray, arc: float, k: int,
+              margin: float) -> VesselCut | None:
+    """A vessel crossing the plane at c with tangent t: a straight tube there, on the cut's bounding box."""
     u_c, d_c, _ = plane.to_plane(c)
     gap, indent = _column_state(contact, float(u_c))
     skin = float(np.interp(u_c, contact.u_mm, np.where(np.isfinite(contact.skin_mm), contact.skin_mm, 0.0)))
@@ -183,7 +186,8 @@ def _cut_tube(volunteer, vessel, plane, contact, grid, points, time_s, c, t, arc
     return VesselCut(vessel, rows, cols, rho, wall_cos, t, arc, (r1, r2), (float(u_c), s_c), area, ratio)
 
 
-def _cut_in_plane(volunteer, vessel, plane, contact, grid, points, time_s, k, margin) -> VesselCut | None:
+def _cut_in_plane(volunteer: Volunteer, vessel: VesselPath, plane: ImagePlane, contact: Contact, grid: Grid,
+                  points: PointsFn, time_s: float, k: int, margin: float) -> VesselCut | None:
     """Vessel nearly in the plane: distance to each nearby polyline segment, nearest wins."""
     e = (vessel.points_mm - plane.origin_mm) @ plane.elevation
     r_max = float(vessel.radius_mm.max()) * 1.5

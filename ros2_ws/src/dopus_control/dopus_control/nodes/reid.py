@@ -28,15 +28,13 @@ from dataclasses import dataclass
 from typing import Any
 
 from action_msgs.msg import GoalStatus
-from dopus_common import topics
-from dopus_common.config import param
-from dopus_common.ros import QOS_FRAMES, QOS_STATE, declare_config, run_node
-from dopus_msgs.action import FanMotion
-from dopus_msgs.msg import QualityStatus, ReidState, SweepState
 from rclpy.action import ActionClient
 from rclpy.node import Node
 from std_srvs.srv import SetBool
 
+from dopus_common import topics
+from dopus_common.config import param
+from dopus_common.ros import QOS_FRAMES, QOS_STATE, declare_config, run_node
 from dopus_control.reid import (
     CancelFanGoal,
     Command,
@@ -47,6 +45,8 @@ from dopus_control.reid import (
     SendFanGoal,
     SetControlMode,
 )
+from dopus_msgs.action import FanMotion
+from dopus_msgs.msg import QualityStatus, ReidState, SweepState
 
 
 @dataclass

@@ -13,15 +13,15 @@ import sys
 import time
 from dataclasses import dataclass
 
-from dopus_common import topics
-from dopus_common.config import param
-from dopus_common.ros import QOS_STATE, declare_config, run_node
-from dopus_msgs.msg import SweepState
-from dopus_msgs.srv import StartSweep
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 
+from dopus_common import topics
+from dopus_common.config import param
+from dopus_common.ros import QOS_FRAMES, QOS_STATE, declare_config, run_node
 from dopus_control.screening.plan import SweepPlanConfig, sweep_endpoints
+from dopus_msgs.msg import QualityStatus, SweepState
+from dopus_msgs.srv import StartSweep
 
 
 @dataclass
@@ -29,6 +29,7 @@ class ScreeningConfig(SweepPlanConfig):
     service_timeout_s: float = param(60.0, "wall seconds to wait for the robot's StartSweep service", lo=1.0)
     sweep_timeout_s: float = param(900.0, "wall-clock limit for the whole sweep", lo=1.0)
     finish_delay_s: float = param(1.5, "wall seconds to wait after the sweep ends for the last frames", lo=0.0)
+    wait_for_pipeline: bool = param(True, "start the sweep only once a first quality decision arrived")
 
 
 class ScreeningNode(Node):
@@ -43,6 +44,8 @@ class ScreeningNode(Node):
         self.start, self.end = sweep_endpoints(self.cfg)
         self.client = self.create_client(StartSweep, topics.START_SWEEP)
         self.create_subscription(SweepState, topics.SWEEP_STATE, self.on_sweep_state, QOS_STATE)
+        self.pipeline_ready = not self.cfg.wait_for_pipeline
+        self.create_subscription(QualityStatus, topics.QUALITY, self.on_quality, QOS_FRAMES)
         self.request_pending = False
         wall = Clock(clock_type=ClockType.STEADY_TIME)
         self.timer = self.create_timer(0.2, self.tick, clock=wall)
@@ -57,12 +60,19 @@ class ScreeningNode(Node):
                 self.finish()
             return
         if self.sweep_id is None and not self.request_pending:
-            if self.client.service_is_ready():
+            if self.client.service_is_ready() and self.pipeline_ready:
                 self.request_sweep()
             elif elapsed > self.cfg.service_timeout_s:
-                self.fail(f"robot's {topics.START_SWEEP} service did not appear within {self.cfg.service_timeout_s} s")
+                missing = "quality decisions" if self.client.service_is_ready() else f"the {topics.START_SWEEP} service"
+                self.fail(f"{missing} did not appear within {self.cfg.service_timeout_s:.0f} s")
         if elapsed > self.cfg.sweep_timeout_s:
             self.fail(f"sweep did not end within {self.cfg.sweep_timeout_s:.0f} s of wall time")
+
+    def on_quality(self, msg: QualityStatus) -> None:
+        if self.pipeline_ready or msg.reason_code == QualityStatus.REASON_NO_MASK:
+            return
+        self.get_logger().info("perception pipeline is up (first quality decision on a segmented frame)")
+        self.pipeline_ready = True
 
     def request_sweep(self) -> None:
         request = StartSweep.Request(speed_mm_s=float(self.cfg.speed_mm_s))

@@ -122,20 +122,33 @@ def _percentiles(values: list[float]) -> dict[str, float | None]:
     return {"p50": float(np.percentile(values, 50)), "p99": float(np.percentile(values, 99))}
 
 
+def _stamp_ns(msg) -> int:
+    return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+
+
+def sweep_window(rec: Recording) -> tuple[int, int]:
+    """Stamps (ns) from the sweep's first MOVING state to its end (the frames a sweep is scored on)."""
+    moving = [_stamp_ns(s) for s in rec.sweep_states if s.state == SWEEP_MOVING]
+    ended = [_stamp_ns(s) for s in rec.sweep_states if s.state in (SWEEP_DONE, SWEEP_STOPPED)]
+    start = moving[0] if moving else 0
+    after = [t for t in ended if t >= start]
+    return start, after[0] if after else 2**63
+
+
 def scored_frames(rec: Recording) -> list[Frame]:
-    """Frames with both a mask and a label, in time order."""
-    return [f for _, f in sorted(rec.frames.items()) if f.mask is not None and f.label is not None]
+    """Frames of the sweep with both a mask and a label, in time order."""
+    start, end = sweep_window(rec)
+    return [f for key, f in sorted(rec.frames.items())
+            if start <= key <= end and f.mask is not None and f.label is not None]
 
 
 def _sweep_summary(rec: Recording) -> dict[str, Any]:
-    moving = [s for s in rec.sweep_states if s.state == SWEEP_MOVING]
-    ended = [s for s in rec.sweep_states if s.state in (SWEEP_DONE, SWEEP_STOPPED)]
-    def secs(s) -> float:
-        return s.header.stamp.sec + s.header.stamp.nanosec * 1e-9
+    start, end = sweep_window(rec)
+    ended = [s for s in rec.sweep_states if s.state in (SWEEP_DONE, SWEEP_STOPPED) and _stamp_ns(s) >= start]
     last = rec.sweep_states[-1] if rec.sweep_states else None
     return {
         "sweep_distance_mm": float(last.distance_mm) if last else 0.0,
-        "total_time_s": (secs(ended[0]) - secs(moving[0])) if moving and ended else None,
+        "total_time_s": (end - start) * 1e-9 if ended and start else None,
         "sweep_completed": bool(ended and ended[0].state == SWEEP_DONE),
         "sweep_end_reason": ended[0].reason if ended else "sweep did not end",
     }
@@ -160,13 +173,16 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
     scores = [dice_iou(f.mask, f.label) for f in frames]
     dice = np.array([s[0] for s in scores]) if scores else np.zeros(0)
     iou = np.array([s[1] for s in scores]) if scores else np.zeros(0)
+    start, end = sweep_window(rec)
+    in_sweep = [f for key, f in rec.frames.items() if start <= key <= end]
     pipeline = [
-        (f.quality_log_ns - f.screen_log_ns) / 1e6 for f in rec.frames.values()
+        (f.quality_log_ns - f.screen_log_ns) / 1e6 for f in in_sweep
         if f.quality_log_ns is not None and f.screen_log_ns is not None
     ]
-    screens = sum(1 for f in rec.frames.values() if f.screen_log_ns is not None)
-    masks = sum(1 for f in rec.frames.values() if f.mask is not None)
+    screens = sum(1 for f in in_sweep if f.screen_log_ns is not None)
+    masks = sum(1 for f in in_sweep if f.mask is not None)
     compounding = compounding or {}
+    surface = compounding.get("surface_distance_mm") or {}
     report = {
         "volunteer": int(volunteer),
         "reid_enabled": bool(reid_enabled),
@@ -184,8 +200,8 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
         "wall_time_s": wall_time_s,
         "compounding_time_s": compounding.get("compounding_time_s"),
         "volume_dice": compounding.get("volume_dice"),
-        "surface_distance_mean_mm": compounding.get("surface_distance_mean_mm"),
-        "surface_distance_max_mm": compounding.get("surface_distance_max_mm"),
+        "surface_distance_mean_mm": surface.get("mean_mm"),
+        "surface_distance_max_mm": surface.get("max_mm"),
         "segmentation_latency_ms": _percentiles([f.inference_ms for f in frames if f.inference_ms is not None]),
         "pipeline_latency_ms": _percentiles(pipeline),
         "frames_dropped": int(max(rec.frames_dropped, screens - masks)),

@@ -11,7 +11,6 @@ from collections.abc import Sequence
 import torch
 from torch import nn
 
-
 State = tuple[torch.Tensor, ...]
 CHANNELS = {"B": slice(0, 1), "D": slice(1, 2), "BD": slice(0, 2)}
 
@@ -23,6 +22,8 @@ def select(x: torch.Tensor, inputs: str) -> torch.Tensor:
 
 def check_input(x: torch.Tensor, levels: int) -> None:
     """Reject input that is not (B, 2, H, W) with H, W divisible by ``2**(levels-1)``."""
+    if torch.jit.is_tracing():  # shapes are fixed by the example input of a trace
+        return
     factor = 2 ** (levels - 1)
     if x.dim() != 4 or x.shape[1] != 2:
         raise ValueError(f"expected duplex input (B, 2, H, W), got shape {tuple(x.shape)}")

@@ -7,6 +7,10 @@
 
 ``W_z`` and ``W_r`` are computed by one convolution with ``2 * hidden`` output channels (the same
 parameters as two separate convolutions, one kernel launch fewer). All convolutions carry a bias.
+
+Precision: the hidden state keeps the dtype it is given while the convolutions run in the weights'
+dtype. Streaming inference with bf16/fp16 weights passes an fp32 state, so the blend above — small
+updates of a slowly varying state, frame after frame — is not rounded to 8 mantissa bits each frame.
 """
 
 from __future__ import annotations
@@ -29,15 +33,19 @@ class ConvGRUCell(nn.Module):
         nn.init.zeros_(self.candidate.bias)
 
     def forward(self, x: torch.Tensor, h: torch.Tensor) -> torch.Tensor:
-        z, r = torch.sigmoid(self.gates(torch.cat([x, h], dim=1))).chunk(2, dim=1)
-        h_tilde = torch.tanh(self.candidate(torch.cat([x, r * h], dim=1)))
-        return h + z * (h_tilde - h)  # = (1 - z) h + z h~
+        """-> new hidden state, in ``h``'s dtype."""
+        dtype = self.gates.weight.dtype
+        x, h_low = x.to(dtype), h.to(dtype)
+        z, r = torch.sigmoid(self.gates(torch.cat([x, h_low], dim=1))).chunk(2, dim=1)
+        h_tilde = torch.tanh(self.candidate(torch.cat([x, r * h_low], dim=1)))
+        return h + z.to(h.dtype) * (h_tilde.to(h.dtype) - h)  # = (1 - z) h + z h~
 
 
 class ConvGRU(nn.Module):
     """A stack of :class:`ConvGRUCell`; layer ``i`` feeds its new hidden state to layer ``i+1``.
 
-    The state is a tuple with one tensor per layer; the output is the last layer's hidden state.
+    The state is a tuple with one tensor per layer; the output is the last layer's hidden state, in the
+    dtype of the input ``x`` (the state itself keeps its own dtype).
     """
 
     def __init__(self, in_ch: int, hidden: Sequence[int], kernels: Sequence[int]) -> None:
@@ -67,7 +75,8 @@ class ConvGRU(nn.Module):
     ) -> tuple[torch.Tensor, tuple[torch.Tensor, ...]]:
         state = self.init_state(x) if state is None else state
         new_state = []
+        out = x
         for cell, h in zip(self.cells, state, strict=True):
-            x = cell(x, h)
-            new_state.append(x)
-        return x, tuple(new_state)
+            out = cell(out, h)
+            new_state.append(out)
+        return out.to(x.dtype), tuple(new_state)

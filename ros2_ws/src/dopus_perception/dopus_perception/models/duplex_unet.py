@@ -16,6 +16,7 @@ from torch import nn
 from .blocks import CHANNELS, ConvBlock, Decoder, Encoder, State, check_input, select
 from .convgru import ConvGRU
 
+
 class RecurrentEncoder(nn.Module):
     """An :class:`Encoder` whose bottleneck optionally passes a :class:`ConvGRU` stack."""
 

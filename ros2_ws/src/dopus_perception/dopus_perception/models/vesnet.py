@@ -41,6 +41,7 @@ class VesNet(nn.Module):
         check_input(x, len(self.filters))
         state = self.init_state(x) if state is None else state
         feats = self.encoder(select(x, "BD"))
-        temporal = [gru(f, (h,))[0] for gru, f, h in zip(self.grus, feats, state, strict=True)]
+        steps = [gru(f, (h,)) for gru, f, h in zip(self.grus, feats, state, strict=True)]
+        temporal = [out for out, _ in steps]
         logits = self.decoder(temporal[-1], [[t] for t in temporal[:-1]])
-        return logits, tuple(temporal)
+        return logits, tuple(new for _, (new,) in steps)

@@ -1,0 +1,271 @@
+"""Segmentation speed per inference backend, against the fp32 eager baseline measured in the same run.
+
+    .venv/bin/python benchmarks/bench_segmentation.py                  # DopUS-Net(4), 320x320, 2 threads
+    .venv/bin/python benchmarks/bench_segmentation.py --fit-steps 300  # trained-ish weights first (~5 min)
+
+For every backend: median and p99 ms per frame (``Segmenter.step``: uint8 frame in -> mask and
+probability back as numpy), the speed-up over ``eager_fp32`` and the Dice of its masks against the
+``eager_fp32`` masks over a realistic sequence (state carried from frame to frame). Backends are timed
+in interleaved rounds so that load from other processes on a shared machine hits all of them alike.
+With CUDA present the CUDA backends are timed too, against the paper's 9 ms (GTX Titan X).
+
+Weights: ``--checkpoint`` (default: the package's DEFAULT_CHECKPOINT when it exists); otherwise random
+weights made realistic — BatchNorm statistics calibrated on the frames and the head bias set so that
+~5 % of pixels are vessel — optionally trained first for ``--fit-steps`` on synthetic sequences.
+Frames come from the simulator (dopus_sim) when importable, else from a synthetic generator.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from collections.abc import Iterator
+
+import cv2
+import numpy as np
+import torch
+from torch import nn
+
+from dopus_perception.checkpoint import DEFAULT_CHECKPOINT, load_checkpoint
+from dopus_perception.hsv import split_screen
+from dopus_perception.inference import BACKENDS, BackendError, bf16_supported
+from dopus_perception.models import build_model
+from dopus_perception.segmenter import Segmenter
+
+Frame = tuple[np.ndarray, np.ndarray]
+CPU_BACKENDS = ("eager_fp32", "eager_bf16", "autocast_bf16", "jit_bf16", "inductor_fp32", "inductor_bf16")
+PAPER_GPU_MS = 9.0
+
+
+def synthetic_sequence(n: int, size: int = 320, seed: int = 0) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """(B-mode, Doppler, label) frames: speckle with dark lumens that drift, pulsatile Doppler in arteries."""
+    rng = np.random.default_rng(seed)
+    yy, xx = np.mgrid[0:size, 0:size].astype(np.float32)
+    k = int(rng.integers(1, 4))
+    centres = np.stack([rng.uniform(0.2, 0.8, k) * size, rng.uniform(0.15, 0.7, k) * size], 1)
+    radii = rng.uniform(6, 14, k) * size / 320
+    drift = rng.normal(0, 0.6, (k, 2))
+    gain = np.linspace(1.0, 0.55, size, dtype=np.float32)[:, None]
+
+    def speckle() -> np.ndarray:
+        return cv2.GaussianBlur(rng.rayleigh(1.0, (size, size)).astype(np.float32), (0, 0), 1.2, sigmaY=0.6)
+
+    base = speckle()
+    for t in range(n):
+        bmode, dop = 70 * (0.8 * base + 0.2 * speckle()) * gain, np.zeros((size, size), np.float32)
+        label = np.zeros((size, size), np.uint8)
+        phase = (t % 8) / 8
+        for i, ((cx, cy), r) in enumerate(zip(centres + drift * t, radii, strict=True)):
+            d = ((xx - cx) / (r * 1.1)) ** 2 + ((yy - cy) / r) ** 2
+            bmode = np.where(d < 1, bmode * 0.15, np.where(d < 1.5, bmode * 1.6, bmode))
+            if i % 2 == 0:  # arteries: labelled, Doppler for half of each 8-frame "beat"
+                label[d < 1] = 1
+                if phase < 0.5:
+                    dop = np.maximum(dop, np.where(d < 0.8, 120 + 120 * (1 - d) * (1 - phase), 0))
+        noise = (rng.random((size, size)) < 0.002) * rng.uniform(30, 200, (size, size))
+        dop = np.maximum(dop, cv2.dilate(noise.astype(np.float32), np.ones((3, 3))))
+        yield np.clip(bmode, 0, 255).astype(np.uint8), np.clip(dop, 0, 255).astype(np.uint8), label
+
+
+def simulator_frames(n: int) -> list[Frame] | None:
+    """``n`` consecutive frames of a scripted radial sweep, split from the simulated screen; None without dopus_sim."""
+    try:
+        from dopus_sim.anatomy import BUILTIN_IDS, make_volunteer
+        from dopus_sim.sweep import SweepPlan, sweep_frames
+    except ImportError:
+        return None
+    volunteer = make_volunteer(BUILTIN_IDS[0])
+    plan = SweepPlan.random(volunteer, "radial", np.random.default_rng(0), frames=n)
+    return [split_screen(f.screen) for f in sweep_frames(volunteer, plan)]
+
+
+def to_input(frames: list[Frame]) -> list[torch.Tensor]:
+    return [torch.from_numpy(np.stack([b, d]))[None].float() / 127.5 - 1 for b, d in frames]
+
+
+def calibrate(model: nn.Module, frames: list[Frame], vessel_fraction: float = 0.05) -> nn.Module:
+    """Random weights made realistic: BN statistics of these frames, head bias for ``vessel_fraction``."""
+    for m in model.modules():
+        if isinstance(m, nn.BatchNorm2d):
+            m.reset_running_stats()
+            m.momentum = None  # cumulative average over the calibration frames
+    xs = to_input(frames)
+    with torch.no_grad():
+        model.train()
+        state = None
+        for x in xs:
+            _, state = model(x, state)
+        model.eval()
+        state, logits = None, []
+        for x in xs:
+            y, state = model(x, state)
+            logits.append(y.flatten()[::7])
+        model.decoder.head.bias -= torch.quantile(torch.cat(logits), 1 - vessel_fraction)
+    return model
+
+
+def quick_fit(model: nn.Module, steps: int, size: int = 128, seq: int = 4, batch: int = 4) -> nn.Module:
+    """A few hundred Adam steps of soft Dice + BCE on synthetic sequences: trained-ish weights."""
+    opt = torch.optim.Adam(model.parameters(), 2e-3)
+    model.train()
+    for step in range(steps):
+        clips = [list(synthetic_sequence(seq, size, seed=step * batch + b)) for b in range(batch)]
+        loss = torch.zeros(())
+        state = None
+        for t in range(seq):
+            x = to_input([(c[t][0], c[t][1]) for c in clips])
+            x = torch.cat(x)
+            y = torch.from_numpy(np.stack([c[t][2] for c in clips]))[:, None].float()
+            logits, state = model(x, state)
+            p = torch.sigmoid(logits)
+            soft_dice = 1 - (2 * (p * y).sum() + 1) / (p.square().sum() + y.square().sum() + 1)
+            loss = loss + soft_dice + nn.functional.binary_cross_entropy_with_logits(logits, y)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        if step % 50 == 0 or step == steps - 1:
+            print(f"  fit step {step}/{steps}: loss {loss.item() / seq:.3f}", file=sys.stderr, flush=True)
+    return model.eval()
+
+
+def dice(a: np.ndarray, b: np.ndarray) -> float:
+    a, b = a > 0, b > 0
+    total = int(a.sum()) + int(b.sum())
+    return 1.0 if total == 0 else 2.0 * int((a & b).sum()) / total
+
+
+def run_sequence(seg: Segmenter, frames: list[Frame]) -> tuple[list[float], list[np.ndarray]]:
+    seg.reset()
+    times, masks = [], []
+    for b, d in frames:
+        start = time.perf_counter()
+        out = seg.step(b, d)
+        times.append((time.perf_counter() - start) * 1e3)
+        masks.append(out.mask)
+    return times, masks
+
+
+def build_segmenters(model: nn.Module, names: list[str], size: int) -> dict[str, tuple[Segmenter, float]]:
+    built = {}
+    for name in names:
+        start = time.perf_counter()
+        try:
+            seg = Segmenter(model, device=BACKENDS[name].device, backend=name, input_size=(size, size))
+        except BackendError as exc:
+            print(f"  {name}: skipped ({exc})", file=sys.stderr)
+            continue
+        built[name] = (seg, time.perf_counter() - start)
+        print(f"  built {name} in {built[name][1]:.1f} s", file=sys.stderr, flush=True)
+    return built
+
+
+def measure(built: dict[str, tuple[Segmenter, float]], frames: list[Frame], rounds: int) -> dict[str, dict]:
+    """Interleaved rounds over all backends; masks of the first round for the Dice."""
+    times: dict[str, list[float]] = {n: [] for n in built}
+    masks: dict[str, list[np.ndarray]] = {}
+    for r in range(rounds):
+        for name, (seg, _) in built.items():
+            t, m = run_sequence(seg, frames)
+            times[name] += t[1:] if r == 0 else t  # the very first frame may still warm caches
+            masks.setdefault(name, m)
+    ref = masks.get("eager_fp32") or masks.get("cuda_fp32")
+    results = {}
+    for name, (_, build_s) in built.items():
+        ts = sorted(times[name])
+        per_frame = [dice(a, b) for a, b in zip(masks[name], ref, strict=True)]
+        inter = sum(int(((a > 0) & (b > 0)).sum()) for a, b in zip(masks[name], ref, strict=True))
+        total = sum(int((a > 0).sum()) + int((b > 0).sum()) for a, b in zip(masks[name], ref, strict=True))
+        results[name] = {
+            "median_ms": statistics.median(ts), "p99_ms": ts[min(len(ts) - 1, int(0.99 * len(ts)))],
+            "build_s": build_s, "dice_vs_fp32": 2 * inter / total if total else 1.0,
+            "min_frame_dice": min(per_frame), "vessel_fraction": float(np.mean([(m > 0).mean() for m in masks[name]])),
+        }
+    return results
+
+
+def hsv_split_ms(reps: int = 50) -> float:
+    screen = np.random.default_rng(0).integers(0, 256, (900, 1600, 3), dtype=np.uint8)
+    for _ in range(5):
+        split_screen(screen)
+    ts = []
+    for _ in range(reps):
+        start = time.perf_counter()
+        split_screen(screen)
+        ts.append((time.perf_counter() - start) * 1e3)
+    return statistics.median(ts)
+
+
+def load_model(args: argparse.Namespace, frames: list[Frame]) -> tuple[nn.Module, str]:
+    path = args.checkpoint or (DEFAULT_CHECKPOINT if DEFAULT_CHECKPOINT.exists() else None)
+    if path is not None:
+        model, info = load_checkpoint(path)
+        return model, f"checkpoint {path} ({info.model_name})"
+    torch.manual_seed(0)
+    model = build_model(args.model)
+    how = "random weights"
+    if args.fit_steps:
+        model = quick_fit(model, args.fit_steps)
+        how = f"quick fit, {args.fit_steps} steps on synthetic sequences"
+    else:
+        model = calibrate(model, frames[:12])
+        how += ", BN calibrated, head bias for 5 % vessel"
+    return model.eval(), how
+
+
+def print_table(results: dict[str, dict], baseline: str) -> None:
+    base = results[baseline]["median_ms"]
+    print(f"{'backend':<15}{'median ms':>10}{'p99 ms':>9}{'speed-up':>10}{'Dice vs fp32':>14}{'min Dice':>10}"
+          f"{'build s':>9}")
+    for name, r in results.items():
+        print(f"{name:<15}{r['median_ms']:>10.1f}{r['p99_ms']:>9.1f}{base / r['median_ms']:>9.2f}x"
+              f"{r['dice_vs_fp32']:>14.4f}{r['min_frame_dice']:>10.4f}{r['build_s']:>9.1f}")
+
+
+def parse_args() -> argparse.Namespace:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--model", default="dopusnet4")
+    p.add_argument("--checkpoint", default=None)
+    p.add_argument("--size", type=int, default=320)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--frames", type=int, default=20, help="frames per sequence (state carried through)")
+    p.add_argument("--rounds", type=int, default=3)
+    p.add_argument("--backends", nargs="*", default=None, help=f"default: {' '.join(CPU_BACKENDS)} (+ CUDA)")
+    p.add_argument("--fit-steps", type=int, default=0)
+    p.add_argument("--synthetic", action="store_true", help="synthetic frames even when dopus_sim is present")
+    p.add_argument("--json", default=None, help="also write the results to this file")
+    return p.parse_args()
+
+
+def main() -> int:
+    args = parse_args()
+    torch.set_num_threads(args.threads)
+    torch.set_flush_denormal(True)
+    frames = None if args.synthetic or args.size != 320 else simulator_frames(args.frames)
+    source = "simulator (dopus_sim)" if frames else "synthetic"
+    frames = frames or [(b, d) for b, d, _ in synthetic_sequence(args.frames, args.size, seed=1)]
+    model, weights = load_model(args, frames)
+    names = args.backends or [n for n in CPU_BACKENDS if bf16_supported() or "bf16" not in n]
+    if "eager_fp32" not in names:
+        names = ["eager_fp32", *names]
+    if torch.cuda.is_available() and not args.backends:
+        names += ["cuda_fp32", "cuda_fp16"]
+    print(f"model {args.model}, {args.size}x{args.size}, {torch.get_num_threads()} threads, weights: {weights}; "
+          f"frames: {source}, {len(frames)} per sequence x {args.rounds} rounds", flush=True)
+    results = measure(build_segmenters(model, names, args.size), frames, args.rounds)
+    print_table(results, "eager_fp32")
+    print(f"HSV split (1600x900 screen -> 2 x {args.size}^2): {hsv_split_ms():.2f} ms median")
+    for name in ("cuda_fp32", "cuda_fp16"):
+        if name in results:
+            print(f"GPU {torch.cuda.get_device_name()}: {name} {results[name]['median_ms']:.2f} ms "
+                  f"vs the paper's {PAPER_GPU_MS:.0f} ms (GTX Titan X)")
+    if args.json:
+        with open(args.json, "w") as fh:
+            json.dump({"args": vars(args), "weights": weights, "frames": source, "results": results}, fh, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,315 @@
+"""Robot node: the simulated iiwa (``dopus_control.robot_sim.RobotSim``) on the ROS graph.
+
+The node is the graph's clock in simulation: a stepping thread advances the simulation by
+``step_chunk_s`` at a time, as fast as it can (sim-time mode) or paced to the wall clock
+(``realtime``), and publishes ``/clock`` after every chunk. Every stamp is sim time. Other nodes run
+with ``use_sim_time``; this node itself must not (it is the time source).
+
+Publishes (names from ``dopus_common.topics``): /robot/joint_states (JointState), /robot/probe_pose
+(PoseStamped: the calibrated image frame in ``world``: x lateral, y depth, z elevational),
+/robot/contact_wrench (WrenchStamped in ``probe_tip``: force and torque of the probe on the skin, as
+simulated), at ``publish_rate_hz`` of sim time; /robot/sweep_state (SweepState) on change and at
+10 Hz; /clock; /diagnostics.
+Serves: /robot/start_sweep (StartSweep; start = end = 0 means the configured points),
+/robot/pause_sweep (SetBool: true pauses, false resumes with the tilt of the last fan motion),
+the /robot/fan_motion action (FanMotion; goals beyond ``fan_max_angle_deg`` or not finite are
+rejected with a logged reason; feedback on every chunk; cancel stops where it is).
+Listens: /robot/estop (Bool), /robot/command_heartbeat (Header) and /perception/quality (its
+arrival is the perception heartbeat) for the watchdog. With ``sync_perception_s`` > 0 the stepping
+thread never runs more than that far ahead of the newest quality decision's frame stamp (lock-step
+with a slower perception chain; after ``watchdog_timeout_s`` of wall time without one it steps on,
+so the watchdog can hold the robot).
+
+The action's execute callback is a coroutine that awaits a future the stepping thread completes
+through a guard condition, so no executor thread blocks while a fan motion runs.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+
+import numpy as np
+from geometry_msgs.msg import PoseStamped, WrenchStamped
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.node import Node
+from rclpy.task import Future
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Bool, Header
+from std_srvs.srv import SetBool
+
+from dopus_common import topics
+from dopus_common.config import ConfigError
+from dopus_common.ros import (
+    QOS_CLOCK,
+    QOS_EVENTS,
+    QOS_FRAMES,
+    QOS_STATE,
+    QOS_STREAM,
+    Diagnostics,
+    arrays_to_pose,
+    declare_config,
+    run_node,
+    sec_to_stamp,
+    stamp_to_sec,
+)
+from dopus_control.fan import FanGoal, GoalRejected
+from dopus_control.robot_config import RobotConfig
+from dopus_control.robot_sim import RobotSim, RobotState
+from dopus_msgs.action import FanMotion
+from dopus_msgs.msg import QualityStatus, SweepState
+from dopus_msgs.srv import StartSweep
+
+STATE_PERIOD_S = 0.1  # sweep state republished at least this often (sim time)
+
+
+class RobotNode(Node):
+    def __init__(self, **kwargs) -> None:
+        super().__init__("robot", **kwargs)
+        self.cfg = declare_config(self, RobotConfig)
+        if self.get_parameter("use_sim_time").value:
+            raise ConfigError("the robot node is the sim-time source: run it with use_sim_time false")
+        self.sim = RobotSim(self.cfg)
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._waiters: list[Future] = []
+        self._last_state: tuple | None = None
+        self._next_pub = 0.0
+        self._next_state = 0.0
+        self._wall0 = time.monotonic()
+        self._sim0 = 0.0
+        self._rtf = 0.0
+        self._last: RobotState = self.sim.state()
+        self._perception_stamp: float | None = None
+        self._waiting_since: float | None = None
+        self._make_interfaces()
+        if self.cfg.start_on_launch:
+            self._log_reply(self.sim.start_sweep())
+        self._thread = threading.Thread(target=self._loop, name="robot-sim", daemon=True)
+        self._thread.start()
+
+    def _make_interfaces(self) -> None:
+        self._pub_clock = self.create_publisher(Clock, topics.CLOCK, QOS_CLOCK)
+        self._pub_joints = self.create_publisher(JointState, topics.JOINT_STATES, QOS_STREAM)
+        self._pub_pose = self.create_publisher(PoseStamped, topics.PROBE_POSE, QOS_STREAM)
+        self._pub_wrench = self.create_publisher(WrenchStamped, topics.CONTACT_WRENCH, QOS_STREAM)
+        self._pub_sweep = self.create_publisher(SweepState, topics.SWEEP_STATE, QOS_STATE)
+        self.create_service(StartSweep, topics.START_SWEEP, self._on_start_sweep)
+        self.create_service(SetBool, topics.PAUSE_SWEEP, self._on_pause)
+        self.create_subscription(Bool, topics.ESTOP, self._on_estop, QOS_EVENTS)
+        self.create_subscription(Header, topics.HEARTBEAT, lambda _: self._beat("command"), QOS_EVENTS)
+        self.create_subscription(QualityStatus, topics.QUALITY, self._on_quality, QOS_FRAMES)
+        self._guard = self.create_guard_condition(self._wake_waiters)
+        self._fan_server = ActionServer(
+            self, FanMotion, topics.FAN_MOTION, execute_callback=self._execute_fan,
+            goal_callback=self._on_fan_goal, cancel_callback=lambda _: CancelResponse.ACCEPT,
+        )
+        Diagnostics(self, "robot", self._diagnostics)
+
+    # ---- stepping thread -------------------------------------------------------------------------
+
+    def _loop(self) -> None:
+        chunk = max(1, round(self.cfg.step_chunk_s / self.sim.dt))
+        while not self._stop.is_set() and self.context.ok():
+            if self._wait_for_perception():
+                continue
+            with self._lock:
+                self.sim.step(chunk)
+                state = self.sim.state()
+            self._last = state
+            try:
+                self._publish(state)
+                self._guard.trigger()
+            except Exception:  # noqa: BLE001 - the context went away under us (Ctrl-C): stop quietly
+                if self.context.ok():
+                    raise
+                return
+            self._pace(state.t)
+
+    def _wait_for_perception(self) -> bool:
+        """True (after a short sleep) while the simulation is too far ahead of perception; gives up
+        waiting after the watchdog time-out of wall time so that the watchdog can fire."""
+        lag = self.cfg.sync_perception_s
+        if lag <= 0 or self._perception_stamp is None or self.sim.t - self._perception_stamp <= lag:
+            self._waiting_since = None
+            return False
+        now = time.monotonic()
+        self._waiting_since = self._waiting_since or now
+        if now - self._waiting_since > self.cfg.watchdog_timeout_s:
+            return False
+        time.sleep(0.001)
+        return True
+
+    def _pace(self, t: float) -> None:
+        wall = time.monotonic() - self._wall0
+        self._rtf = (t - self._sim0) / wall if wall > 0 else 0.0
+        if self.cfg.realtime and t - self._sim0 > wall:
+            time.sleep(t - self._sim0 - wall)
+
+    def _publish(self, st: RobotState) -> None:
+        stamp = sec_to_stamp(st.t)
+        self._pub_clock.publish(Clock(clock=stamp))
+        if st.t + 1e-9 >= self._next_pub:
+            self._next_pub = st.t + 1.0 / self.cfg.publish_rate_hz
+            self._pub_joints.publish(self._joint_msg(st, stamp))
+            self._pub_pose.publish(self._pose_msg(st.image_pos, st.image_rot, stamp))
+            self._pub_wrench.publish(self._wrench_msg(st, stamp))
+        sw = st.sweep
+        key = (sw.state, sw.control_mode, sw.sweep_id, sw.reason, round(sw.trajectory_tilt_deg, 3))
+        if key != self._last_state or st.t + 1e-9 >= self._next_state:
+            self._last_state, self._next_state = key, st.t + STATE_PERIOD_S
+            self._pub_sweep.publish(self._sweep_msg(st, stamp))
+
+    @staticmethod
+    def _joint_msg(st: RobotState, stamp) -> JointState:
+        msg = JointState(name=list(st.joint_names), position=st.q.tolist(), velocity=st.v.tolist(),
+                         effort=st.tau.tolist())
+        msg.header.stamp = stamp
+        return msg
+
+    @staticmethod
+    def _pose_msg(pos: np.ndarray, rot: np.ndarray, stamp) -> PoseStamped:
+        msg = PoseStamped(pose=arrays_to_pose(pos, rot))
+        msg.header.stamp, msg.header.frame_id = stamp, "world"
+        return msg
+
+    @staticmethod
+    def _wrench_msg(st: RobotState, stamp) -> WrenchStamped:
+        msg = WrenchStamped()
+        msg.header.stamp, msg.header.frame_id = stamp, "probe_tip"
+        f, m = st.wrench[:3], st.wrench[3:]
+        msg.wrench.force.x, msg.wrench.force.y, msg.wrench.force.z = (float(x) for x in f)
+        msg.wrench.torque.x, msg.wrench.torque.y, msg.wrench.torque.z = (float(x) for x in m)
+        return msg
+
+    @staticmethod
+    def _sweep_msg(st: RobotState, stamp) -> SweepState:
+        sw = st.sweep
+        msg = SweepState(
+            state=int(sw.state), state_name=sw.state_name, control_mode=int(sw.control_mode),
+            sweep_id=int(sw.sweep_id), progress=float(sw.progress), distance_mm=float(sw.distance_mm),
+            length_mm=float(sw.length_mm), tilt_deg=float(sw.tilt_deg),
+            trajectory_tilt_deg=float(sw.trajectory_tilt_deg), reason=sw.reason,
+        )
+        msg.header.stamp = stamp
+        return msg
+
+    # ---- services and topics ---------------------------------------------------------------------
+
+    def _on_start_sweep(self, request: StartSweep.Request, response: StartSweep.Response) -> StartSweep.Response:
+        start = np.array([request.start.x, request.start.y, request.start.z])
+        end = np.array([request.end.x, request.end.y, request.end.z])
+        if not start.any() and not end.any():
+            start = end = None  # all zero: the configured points
+        with self._lock:
+            reply = self.sim.start_sweep(start, end, float(request.speed_mm_s))
+        self._log_reply(reply)
+        response.accepted, response.message = reply.accepted, reply.message
+        response.sweep_id, response.length_mm = int(reply.sweep_id), float(reply.length_mm)
+        return response
+
+    def _log_reply(self, reply) -> None:
+        log = self.get_logger()
+        (log.info if reply.accepted else log.warning)(f"start_sweep: {reply.message}")
+
+    def _on_pause(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:
+        with self._lock:
+            response.success, response.message = self.sim.pause(bool(request.data))
+        if not response.success:
+            self.get_logger().warning(f"pause_sweep({request.data}) refused: {response.message}")
+        return response
+
+    def _on_estop(self, msg: Bool) -> None:
+        with self._lock:
+            self.sim.estop(bool(msg.data))
+        self.get_logger().warning(f"emergency stop {'ENGAGED' if msg.data else 'released'}")
+
+    def _on_quality(self, msg: QualityStatus) -> None:
+        self._perception_stamp = stamp_to_sec(msg.header.stamp)
+        self._beat("perception")
+
+    def _beat(self, channel: str) -> None:
+        with self._lock:
+            self.sim.heartbeat(channel)
+
+    # ---- FanMotion -------------------------------------------------------------------------------
+
+    def _on_fan_goal(self, goal: FanMotion.Goal) -> GoalResponse:
+        with self._lock:
+            try:
+                self.sim.check_fan_goal(float(goal.angle_deg), float(goal.max_speed_deg_s))
+            except GoalRejected as err:
+                self.get_logger().warning(f"fan_motion goal {goal.angle_deg:g} deg rejected: {err}")
+                return GoalResponse.REJECT
+        return GoalResponse.ACCEPT
+
+    async def _execute_fan(self, handle) -> FanMotion.Result:
+        request = handle.request
+        try:
+            with self._lock:
+                goal = self.sim.fan_motion(float(request.angle_deg), float(request.max_speed_deg_s))
+        except GoalRejected as err:
+            handle.abort()
+            return FanMotion.Result(reached=False, message=str(err))
+        while not goal.done:
+            await self._next_update()
+            if handle.is_cancel_requested and not goal.cancel_requested:
+                goal.cancel()
+            handle.publish_feedback(FanMotion.Feedback(current_angle_deg=_f(goal.current_deg),
+                                                       error_deg=_f(goal.error_deg)))
+        return self._fan_result(handle, goal)
+
+    def _fan_result(self, handle, goal: FanGoal) -> FanMotion.Result:
+        if goal.reached:
+            handle.succeed()
+        elif handle.is_cancel_requested:
+            handle.canceled()
+        else:
+            handle.abort()
+        stamp = sec_to_stamp(goal.finished_at or 0.0)
+        self.get_logger().info(f"fan_motion {goal.angle_deg:+.1f} deg: {goal.status} ({goal.message})")
+        return FanMotion.Result(reached=goal.reached, final_angle_deg=_f(goal.current_deg),
+                                error_deg=_f(goal.error_deg), message=goal.message,
+                                final_pose=self._pose_msg(goal.final_pos, goal.final_rot, stamp))
+
+    def _next_update(self) -> Future:
+        future = Future()
+        with self._lock:
+            self._waiters.append(future)
+        return future
+
+    def _wake_waiters(self) -> None:
+        with self._lock:
+            waiters, self._waiters = self._waiters, []
+        for future in waiters:
+            future.set_result(True)
+
+    # ---- misc ------------------------------------------------------------------------------------
+
+    def _diagnostics(self) -> dict[str, object]:
+        last = self._last
+        st = last.sweep
+        return {"sim_time_s": f"{last.t:.3f}", "real_time_factor": f"{self._rtf:.2f}", "state": st.state_name,
+                "mode": st.control_mode.name, "force_n": f"{last.normal_force:.3f}", "reason": st.reason}
+
+    def destroy_node(self) -> None:
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join(timeout=5.0)
+        self.sim.close()
+        super().destroy_node()
+
+
+def _f(value: float) -> float:
+    return float(value) if math.isfinite(value) else 0.0
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(RobotNode, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
+

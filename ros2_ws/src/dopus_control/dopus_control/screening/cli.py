@@ -1,0 +1,49 @@
+"""`./dopus screen` (one closed-loop screening) and `./dopus experiment reid` (Tables IV and V)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from dopus_control.screening.graph import ScreenOptions, screen
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("screen", help="run one closed-loop robotic screening of a forearm artery")
+    p.add_argument("--volunteer", type=int, default=0, help="virtual volunteer id (default 0)")
+    p.add_argument("--no-reid", action="store_true", help="disable the re-identification loop")
+    p.add_argument("--out", type=Path, default=Path("out/screen"), help="output directory")
+    p.add_argument("--realtime", action="store_true", help="run the simulation at real time")
+    p.add_argument("--single-process", action="store_true", help="all nodes in one process")
+    p.add_argument("--checkpoint", default="", help="segmentation checkpoint (default: the shipped weights)")
+    p.add_argument("--backend", default="auto", help="segmentation inference backend (see benchmarks)")
+    p.add_argument("--branch", choices=("radial", "ulnar"), default="radial")
+    p.add_argument("--start-mm", type=float, default=350.0, help="sweep start, arc length from the axilla")
+    p.add_argument("--length-mm", type=float, default=100.0, help="sweep length")
+    p.add_argument("--ros-domain-id", type=int, default=None)
+    p.set_defaults(func=cmd_screen)
+
+
+def options_from_args(args: argparse.Namespace) -> ScreenOptions:
+    return ScreenOptions(
+        volunteer=args.volunteer, reid=not args.no_reid, out=args.out, realtime=args.realtime,
+        single_process=args.single_process, checkpoint=args.checkpoint, backend=args.backend, branch=args.branch,
+        start_along_mm=args.start_mm, length_mm=args.length_mm, domain_id=args.ros_domain_id,
+    )
+
+
+def cmd_screen(args: argparse.Namespace) -> int:
+    code, report = screen(options_from_args(args))
+    if report is None:
+        return code or 1
+    print(f"[screen] {report['frames']} frames, Dice {_num(report['dice_mean'])} ({_num(report['dice_sd'])}), "
+          f"re-identifications {report['reid_occurrences']}, sweep {report['sweep_distance_mm']:.0f} mm in "
+          f"{_num(report['total_time_s'], 1)} s sim / {report['wall_time_s']:.1f} s wall")
+    if not report["sweep_completed"]:
+        print(f"[screen] the sweep did not complete: {report['sweep_end_reason']}")
+    print(f"[screen] report: {Path(args.out) / 'report.html'}")
+    return code
+
+
+def _num(value: float | None, digits: int = 3) -> str:
+    return "n/a" if value is None else f"{value:.{digits}f}"

@@ -1,0 +1,31 @@
+# 3D compounding node (dopus_mapping.nodes.compounding): paper Sec. V-D, Fig. 8a.
+# Generated from the config dataclasses; every key is a ROS parameter (declare_config).
+compounding:
+  ros__parameters:
+    # CompoundingConfig
+    voxel_mm: 0.2  # voxel edge length (mm)
+    threshold: 128  # mask value at or above which a pixel is vessel
+    interpolate: true  # fill the gap between consecutive slices (shape-based interpolation)
+    max_gap_mm: 5.0  # bridge two slices only if their image corners move at most this (mm)
+    sample_factor: 0.5  # in-plane and between-slice sample spacing, as a fraction of a voxel
+    closing_radius: 1  # final pass: binary closing radius (voxels, 0 = off)
+    bbox_mm: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]  # preallocated box [xmin, ymin, zmin, xmax, ymax, zmax] (world mm); all zeros = start empty and grow
+    grow: true  # grow the volume beyond its box (else samples outside it are dropped)
+    grow_margin_mm: 10.0  # extra margin allocated each time the volume grows (mm)
+    max_voxels: 600000000  # refuse to grow the volume beyond this many voxels
+    # CompoundingNodeConfig
+    output_dir: "compounding"  # directory the volumes, mesh and summary are written into
+    sweep_subdirs: false  # write each sweep into output_dir/sweep_<id>
+    pose_source: "probe_pose"  # where each frame's image pose comes from
+    pose_tolerance_s: 0.06  # largest stamp difference between a frame and its nearest pose (s)
+    pose_buffer: 400  # poses (or duplex frames) kept for matching
+    wait_s: 1.0  # a frame waits this long (wall) for its pose before it is dropped (s)
+    compound_label: true  # compound /sim/label too, to score the vessel volume
+    label_shape: [0, 0]  # (H, W) the label is resized to (nearest); [0, 0] = the masks' size
+    cloud_period_s: 1.0  # PointCloud2 publication period (s); 0 = never
+    cloud_max_points: 50000  # at most this many points per cloud (evenly thinned)
+    frame_id: ""  # frame of the point cloud; empty = the poses' frame_id
+    mesh_format: "stl"  # surface mesh file format
+    smooth_iterations: 10  # Taubin smoothing iterations of the mesh (0 = voxel faces)
+    nrrd_encoding: "gzip"  # NRRD data encoding
+    heatmap_vmax_mm: 2.0  # surface distance at the top of the heat map's colour scale (mm)

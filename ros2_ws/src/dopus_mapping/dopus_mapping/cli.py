@@ -1,0 +1,100 @@
+"""``./dopus replay FILE.mcap [--rate R] [--topics ...] [--clock] [--rerun NAME --checkpoint NEW.pt --out DIR]``.
+
+Plain replay publishes the recording into the graph (ROS_DOMAIN_ID of the environment). ``--rerun
+NAME`` hands the parsed arguments to a re-run hook instead, e.g. ``perception``: start the
+perception nodes with another checkpoint, replay the recorded inputs into them, write a new report.
+Hooks are ``module:function`` names in :data:`RERUN_HOOKS` (imported on use) or registered with
+:func:`register_rerun`; a hook is ``hook(args, replay_fn) -> int`` where ``replay_fn(topics=None,
+node=None, **kw) -> ReplayStats`` replays ``args.file`` at ``args.rate``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import importlib
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+RerunHook = Callable[[argparse.Namespace, Callable[..., Any]], int]
+
+# name -> "module:function"; the screening package plugs its perception re-run in here
+RERUN_HOOKS: dict[str, str | RerunHook] = {
+    "perception": "dopus_control.screening.rerun:rerun_perception",
+}
+
+
+def register_rerun(name: str, hook: str | RerunHook) -> None:
+    """Make ``--rerun NAME`` call ``hook`` (a callable or a 'module:function' name)."""
+    RERUN_HOOKS[name] = hook
+
+
+def resolve_rerun(name: str) -> RerunHook:
+    """The hook for ``--rerun name``; raises LookupError with a clear message when it is not available."""
+    hook = RERUN_HOOKS.get(name)
+    if hook is None:
+        raise LookupError(f"no re-run named '{name}' (known: {', '.join(sorted(RERUN_HOOKS)) or 'none'})")
+    if callable(hook):
+        return hook
+    module_name, _, func = hook.partition(":")
+    try:
+        return getattr(importlib.import_module(module_name), func)
+    except (ImportError, AttributeError) as err:
+        raise LookupError(f"re-run '{name}' is not available yet ({hook}: {err})") from err
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("replay", help="publish an MCAP recording into the graph with its timing")
+    p.add_argument("file", type=Path, help="recording (.mcap)")
+    p.add_argument("--rate", type=float, default=1.0, help="speed factor (2 = twice as fast, 0 = as fast as possible)")
+    p.add_argument("--topics", nargs="+", default=None, metavar="TOPIC", help="replay only these topics")
+    p.add_argument("--clock", action="store_true", help="publish /clock from the recorded header stamps")
+    p.add_argument("--rerun", default=None, metavar="NAME",
+                   help=f"re-run part of the pipeline on the recording ({', '.join(sorted(RERUN_HOOKS))})")
+    p.add_argument("--checkpoint", type=Path, default=None, help="model checkpoint for --rerun perception")
+    p.add_argument("--out", type=Path, default=None, help="output directory for --rerun (default: beside FILE)")
+    p.set_defaults(func=cmd_replay)
+
+
+def _replay_fn(args: argparse.Namespace, **overrides: Any) -> Any:
+    from dopus_mapping.nodes.replay import replay
+
+    kwargs = {"rate": args.rate, "topics": args.topics, "clock": args.clock, **overrides}
+    return replay(str(args.file), **kwargs)
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    if not args.file.is_file():
+        print(f"[replay] error: no such file: {args.file}")
+        return 2
+    if args.rate < 0:
+        print(f"[replay] error: --rate must be >= 0, got {args.rate}")
+        return 2
+    if args.rerun:
+        try:
+            hook = resolve_rerun(args.rerun)
+        except LookupError as err:
+            print(f"[replay] error: {err}")
+            return 2
+        return int(hook(args, functools.partial(_replay_fn, args)) or 0)
+    return _plain_replay(args)
+
+
+def _plain_replay(args: argparse.Namespace) -> int:
+    import rclpy
+
+    import dopus_common.ros  # noqa: F401  (preloads dopus_msgs typesupport)
+
+    rclpy.init()
+    try:
+        stats = _replay_fn(args)
+    except KeyboardInterrupt:
+        print("[replay] interrupted")
+        return 130
+    finally:
+        rclpy.try_shutdown()
+    skipped = f", skipped {', '.join(stats.skipped_topics)} (type not importable)" if stats.skipped_topics else ""
+    print(f"[replay] {stats.messages} messages on {len(stats.per_topic)} topics in {stats.duration_s:.1f} s "
+          f"(recorded {stats.recorded_duration_s:.1f} s, rate {args.rate:g}){skipped}")
+    return 0

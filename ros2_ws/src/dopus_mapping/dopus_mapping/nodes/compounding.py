@@ -1,0 +1,308 @@
+"""3D compounding node: masks (and labels) at probe poses -> vessel volume, mesh, point cloud, scores.
+
+Inputs
+- /perception/mask (sensor_msgs/Image mono8): compounded into the vessel volume.
+- /sim/label (mono8, pane geometry 733 × 497): resized (nearest) to the masks' size, or to
+  ``label_shape``, and compounded the same way into the label volume, for scoring.
+- The image pose of each frame, by ``pose_source``:
+  ``probe_pose``: /robot/probe_pose, the nearest pose in stamp (within ``pose_tolerance_s``) from a
+  short buffer; ``duplex``: the ``probe_pose`` a /perception/duplex frame carries for the same
+  stamp (with its pixel spacing). A frame waits up to ``wait_s`` for its pose, then is dropped.
+- /robot/sweep_state: DONE (or STOPPED) ends the sweep and writes the results; a new sweep_id
+  starts fresh volumes (after writing the old ones).
+
+Outputs
+- /compounding/vessel_cloud (sensor_msgs/PointCloud2, x y z float32 in metres, surface voxels)
+  every ``cloud_period_s``.
+- ``output_dir`` (or ``output_dir/sweep_<id>`` with ``sweep_subdirs``): vessel.nrrd, label.nrrd,
+  vessel.stl|ply, surface_distance.png and compounding.json (see ``dopus_mapping.results``), at
+  sweep end, on the ``~/write`` service (std_srvs/Trigger) and at shutdown when not yet written.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import threading
+import time
+from collections import OrderedDict, deque
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+from geometry_msgs.msg import PoseStamped
+from rclpy.node import Node
+from sensor_msgs.msg import Image, PointCloud2, PointField
+from std_msgs.msg import Header
+from std_srvs.srv import Trigger
+
+from dopus_common import topics
+from dopus_common.config import param
+from dopus_common.ros import (
+    QOS_FRAMES,
+    QOS_STATE,
+    QOS_STREAM,
+    DropCounter,
+    ImageError,
+    declare_config,
+    image_to_array,
+    pose_to_arrays,
+    run_node,
+    stamp_key,
+)
+from dopus_mapping.compounding import Compounder, CompoundingConfig, ImagePose, PoseBuffer, image_mm_per_px
+from dopus_mapping.results import OutputOptions, write_results
+from dopus_msgs.msg import DuplexFrame, SweepState
+
+
+@dataclass
+class CompoundingNodeConfig:
+    """ROS side of the compounding node."""
+
+    output_dir: str = param("compounding", "directory the volumes, mesh and summary are written into")
+    sweep_subdirs: bool = param(False, "write each sweep into output_dir/sweep_<id>")
+    pose_source: str = param("probe_pose", "where each frame's image pose comes from",
+                             choices=("probe_pose", "duplex"))
+    pose_tolerance_s: float = param(0.06, "largest stamp difference between a frame and its nearest pose (s)",
+                                    lo=0.0, hi=10.0)
+    pose_buffer: int = param(400, "poses (or duplex frames) kept for matching", lo=2, hi=100000)
+    wait_s: float = param(1.0, "a frame waits this long (wall) for its pose before it is dropped (s)",
+                          lo=0.0, hi=60.0)
+    compound_label: bool = param(True, "compound /sim/label too, to score the vessel volume")
+    label_shape: list = param([0, 0], "(H, W) the label is resized to (nearest); [0, 0] = the masks' size")
+    cloud_period_s: float = param(1.0, "PointCloud2 publication period (s); 0 = never", lo=0.0, hi=3600.0)
+    cloud_max_points: int = param(50000, "at most this many points per cloud (evenly thinned)", lo=1)
+    frame_id: str = param("", "frame of the point cloud; empty = the poses' frame_id")
+    mesh_format: str = param("stl", "surface mesh file format", choices=("stl", "ply"))
+    smooth_iterations: int = param(10, "Taubin smoothing iterations of the mesh (0 = voxel faces)", lo=0, hi=200)
+    nrrd_encoding: str = param("gzip", "NRRD data encoding", choices=("gzip", "raw"))
+    heatmap_vmax_mm: float = param(2.0, "surface distance at the top of the heat map's colour scale (mm)",
+                                   lo=0.01, hi=100.0)
+
+
+@dataclass
+class _Pending:
+    stamp_ns: int
+    image: np.ndarray
+    mm_per_px: tuple[float, float] | None
+    arrived: float
+
+
+class CompoundingNode(Node):
+    def __init__(self, **kwargs) -> None:
+        super().__init__("compounding", **kwargs)
+        self.cfg = declare_config(self, CompoundingConfig)
+        self.node_cfg = declare_config(self, CompoundingNodeConfig)
+        self.drops = DropCounter(self)
+        self._lock = threading.RLock()
+        self.vessel = Compounder(self.cfg)
+        self.label = Compounder(self.cfg) if self.node_cfg.compound_label else None
+        self._poses = PoseBuffer(self.node_cfg.pose_buffer)
+        self._duplex: OrderedDict[int, tuple[ImagePose, tuple[float, float]]] = OrderedDict()
+        self._pending: dict[str, deque[_Pending]] = {"mask": deque(), "label": deque()}
+        self._mask_shape: tuple[int, int] | None = None
+        self._frame_id = self.node_cfg.frame_id
+        self.sweep_id: int | None = None
+        self.written: dict | None = None
+        self.dirty = False
+        self._cloud_pub = self.create_publisher(PointCloud2, topics.VESSEL_CLOUD, QOS_FRAMES)
+        self.create_subscription(Image, topics.MASK, self.on_mask, QOS_FRAMES)
+        if self.label is not None:
+            self.create_subscription(Image, topics.LABEL, self.on_label, QOS_FRAMES)
+        if self.node_cfg.pose_source == "duplex":
+            self.create_subscription(DuplexFrame, topics.DUPLEX, self.on_duplex, QOS_FRAMES)
+        else:
+            self.create_subscription(PoseStamped, topics.PROBE_POSE, self.on_pose, QOS_STREAM)
+        self.create_subscription(SweepState, topics.SWEEP_STATE, self.on_sweep_state, QOS_STATE)
+        self.create_service(Trigger, "~/write", self.on_write)
+        self.create_timer(0.1, self.process_pending)
+        if self.node_cfg.cloud_period_s > 0:
+            self.create_timer(self.node_cfg.cloud_period_s, self.publish_cloud)
+
+    # ---- inputs -------------------------------------------------------------------------------
+    def on_pose(self, msg: PoseStamped) -> None:
+        try:
+            pose = ImagePose.from_metres(*pose_to_arrays(msg.pose))
+        except ValueError as err:
+            self.drops.drop("pose", str(err))
+            return
+        with self._lock:
+            self._frame_id = self._frame_id or msg.header.frame_id
+            self._poses.add(stamp_key(msg.header.stamp), pose)
+        self.process_pending()
+
+    def on_duplex(self, msg: DuplexFrame) -> None:
+        if stamp_key(msg.probe_pose.header.stamp) == 0:
+            self.drops.drop("duplex", "probe_pose is zero-stamped (pose unknown)")
+            return
+        try:
+            pose = ImagePose.from_metres(*pose_to_arrays(msg.probe_pose.pose))
+        except ValueError as err:
+            self.drops.drop("duplex", str(err))
+            return
+        spacing = (float(msg.mm_per_px_x), float(msg.mm_per_px_y))
+        with self._lock:
+            self._frame_id = self._frame_id or msg.probe_pose.header.frame_id
+            self._duplex[stamp_key(msg.header.stamp)] = (pose, spacing if min(spacing) > 0 else None)
+            while len(self._duplex) > self.node_cfg.pose_buffer:
+                self._duplex.popitem(last=False)
+        self.process_pending()
+
+    def on_mask(self, msg: Image) -> None:
+        try:
+            mask = image_to_array(msg, ("mono8",)).copy()
+        except ImageError as err:
+            self.drops.drop("mask", str(err))
+            return
+        with self._lock:
+            self._mask_shape = mask.shape
+            self._pending["mask"].append(_Pending(stamp_key(msg.header.stamp), mask, None, time.monotonic()))
+        self.process_pending()
+
+    def on_label(self, msg: Image) -> None:
+        try:
+            label = image_to_array(msg, ("mono8",)).copy()
+        except ImageError as err:
+            self.drops.drop("label", str(err))
+            return
+        with self._lock:
+            self._pending["label"].append(_Pending(stamp_key(msg.header.stamp), label, None, time.monotonic()))
+        self.process_pending()
+
+    def on_sweep_state(self, msg: SweepState) -> None:
+        with self._lock:
+            sweep_id = int(msg.sweep_id)
+            if self.sweep_id is not None and sweep_id != self.sweep_id:
+                if self.dirty:
+                    self.write("new sweep")
+                self._reset()
+            self.sweep_id = sweep_id
+            if msg.state in (SweepState.STATE_DONE, SweepState.STATE_STOPPED) and self.dirty:
+                self.process_pending(force=True)
+                self.write(f"sweep {msg.state_name or msg.state}")
+
+    def on_write(self, _request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        try:
+            with self._lock:
+                self.process_pending(force=True)
+                summary = self.write("service")
+            response.success, response.message = True, json.dumps(summary)
+        except Exception as err:  # report, keep running
+            response.success, response.message = False, f"{type(err).__name__}: {err}"
+        return response
+
+    # ---- matching and compounding -------------------------------------------------------------
+    def _pose_for(self, item: _Pending, force: bool) -> tuple[bool, ImagePose | None, tuple[float, float] | None]:
+        """(decided, pose, spacing): decided is False while the item may still get its pose."""
+        timed_out = force or time.monotonic() - item.arrived > self.node_cfg.wait_s
+        if self.node_cfg.pose_source == "duplex":
+            found = self._duplex.get(item.stamp_ns)
+            return (found is not None or timed_out, *(found or (None, None)))
+        newest = self._poses.newest_ns
+        if newest is None or (newest < item.stamp_ns and not timed_out):
+            return timed_out, None, None
+        tol = int(self.node_cfg.pose_tolerance_s * 1e9)
+        return True, self._poses.nearest(item.stamp_ns, tol), None
+
+    def process_pending(self, force: bool = False) -> None:
+        """Compound every frame whose pose is known, in arrival order; drop those that waited too long."""
+        with self._lock:
+            for kind, queue in self._pending.items():
+                while queue:
+                    if kind == "label" and self._label_shape() is None and not force:
+                        break
+                    decided, pose, spacing = self._pose_for(queue[0], force)
+                    if not decided:
+                        break
+                    item = queue.popleft()
+                    if pose is None:
+                        self.drops.drop(f"{kind}_without_pose", f"no pose for stamp {item.stamp_ns} ns")
+                        continue
+                    self._compound(kind, item, pose, spacing)
+
+    def _label_shape(self) -> tuple[int, int] | None:
+        h, w = (int(v) for v in self.node_cfg.label_shape)
+        return (h, w) if h > 0 and w > 0 else self._mask_shape
+
+    def _compound(self, kind: str, item: _Pending, pose: ImagePose, spacing: tuple[float, float] | None) -> None:
+        image = item.image
+        if kind == "label":
+            shape = self._label_shape() or image.shape
+            if image.shape != shape:
+                image = cv2.resize(image, (shape[1], shape[0]), interpolation=cv2.INTER_NEAREST)
+            spacing = image_mm_per_px(image.shape)
+        target = self.vessel if kind == "mask" else self.label
+        try:
+            target.add_slice(image, pose, spacing)  # type: ignore[union-attr]
+        except (ValueError, MemoryError) as err:
+            self.drops.drop(kind, str(err))
+            return
+        self.dirty = True
+
+    # ---- outputs ------------------------------------------------------------------------------
+    def output_dir(self) -> Path:
+        out = Path(self.node_cfg.output_dir)
+        return out / f"sweep_{self.sweep_id}" if self.node_cfg.sweep_subdirs and self.sweep_id is not None else out
+
+    def write(self, reason: str) -> dict:
+        """Finalise and write the current sweep's results; returns the summary."""
+        with self._lock:
+            opts = OutputOptions(self.node_cfg.mesh_format, self.node_cfg.nrrd_encoding,
+                                 self.node_cfg.smooth_iterations, self.node_cfg.heatmap_vmax_mm)
+            extra = {"sweep_id": self.sweep_id, "reason": reason, "dropped": dict(self.drops.counts)}
+            summary = write_results(self.output_dir(), self.vessel, self.label, opts, extra)
+            self.written, self.dirty = summary, False
+        dice = summary.get("volume_dice")
+        self.get_logger().info(
+            f"compounding ({reason}): {summary['frames']} frames, {summary['voxels']} voxels, "
+            f"volume Dice {dice if dice is None else round(dice, 3)}, "
+            f"{summary['compounding_time_s']:.3f} s compounding -> {self.output_dir()}")
+        return summary
+
+    def _reset(self) -> None:
+        self.vessel = Compounder(self.cfg)
+        self.label = Compounder(self.cfg) if self.node_cfg.compound_label else None
+        self.written, self.dirty = None, False
+
+    def cloud(self) -> PointCloud2:
+        """The vessel's surface voxels as a PointCloud2 (metres)."""
+        with self._lock:
+            pts = self.vessel.points_mm(surface_only=True, max_points=self.node_cfg.cloud_max_points)
+        return make_cloud(pts * 1e-3, self.get_clock().now().to_msg(), self._frame_id or "world")
+
+    def publish_cloud(self) -> None:
+        if self.vessel.volume.count:
+            self._cloud_pub.publish(self.cloud())
+
+    def destroy_node(self) -> None:
+        with self._lock:
+            if self.dirty:
+                try:
+                    self.process_pending(force=True)
+                    self.write("shutdown")
+                except Exception as err:  # never block the shutdown
+                    self.get_logger().error(f"compounding: writing results at shutdown failed: {err}")
+        super().destroy_node()
+
+
+def make_cloud(points_m: np.ndarray, stamp, frame_id: str) -> PointCloud2:
+    """An unordered PointCloud2 of (N, 3) points with float32 fields x, y, z."""
+    pts = np.ascontiguousarray(points_m, dtype=np.float32).reshape(-1, 3)
+    msg = PointCloud2(header=Header(stamp=stamp, frame_id=frame_id))
+    msg.height, msg.width = 1, len(pts)
+    msg.fields = [PointField(name=n, offset=4 * i, datatype=PointField.FLOAT32, count=1) for i, n in enumerate("xyz")]
+    msg.is_bigendian, msg.point_step, msg.row_step, msg.is_dense = False, 12, 12 * len(pts), True
+    msg.data = pts.tobytes()
+    return msg
+
+
+NODE = CompoundingNode
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(CompoundingNode, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,203 @@
+"""MCAP recorder node: every configured topic of the graph, raw, into one file per sweep.
+
+Thin wrapper around :class:`dopus_mapping.recording.Recorder`:
+- every ``discover_period_s`` it lists the graph's topics (``get_topic_names_and_types``) and
+  subscribes, raw (serialized bytes, no deserialisation), to each wanted topic that has a
+  publisher, with a QoS that matches all its publishers (reliable / transient local only when
+  every publisher offers it);
+- ``topics``: names to record; ``dopus`` = every topic name of ``dopus_common.topics``, ``*`` =
+  every topic of the graph; ``exclude`` removes names;
+- ``path`` with ``{sweep_id}`` gives one file per sweep (/robot/sweep_state's sweep_id); without it
+  one file for the whole run;
+- log_time = receive wall time (ns, the middleware's reception stamp, else the callback's clock);
+  publish_time = header stamp when the type has a header;
+- drops are counted: ``queue_full`` (the writer thread fell behind), ``sequence_gap`` (publication
+  sequence numbers skipped on single-publisher topics: lost in the middleware or overwritten in
+  the subscription queue), ``message_lost`` (DDS events, on topics with several publishers),
+  ``write_error``; published on /diagnostics with the messages written and logged at close.
+- SIGINT/SIGTERM finish the file (``destroy_node``); after a SIGKILL the chunks written so far
+  (at most ``chunk_period_s`` old) stay readable.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+import time
+from dataclasses import dataclass
+
+from rclpy.event_handler import SubscriptionEventCallbacks
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from dopus_common import topics as dopus_topics
+from dopus_common.config import param
+from dopus_common.ros import QOS_STATE, Diagnostics, declare_config, run_node
+from dopus_mapping.recording import Recorder, RecorderOptions, SequenceGaps
+from dopus_msgs.msg import SweepState
+
+
+@dataclass
+class RecorderConfig:
+    """What the recorder records and how it writes."""
+
+    topics: list = param(["dopus"], "topics to record: names, 'dopus' (every name in dopus_common.topics) "
+                                    "or '*' (every topic of the graph)")
+    exclude: list = param(["/rosout", "/parameter_events"], "topics never recorded")
+    path: str = param("recordings/sweep_{sweep_id}.mcap",
+                      "output file; '{sweep_id}' in it = one file per sweep, else one file for the run")
+    compression: str = param("zstd", "chunk compression", choices=("zstd", "lz4", "none"))
+    chunk_kib: int = param(256, "close a chunk when it holds this much message data (KiB)", lo=1, hi=65536)
+    chunk_period_s: float = param(0.5, "close a chunk when it is this old (s): the most a SIGKILL loses",
+                                  lo=0.01, hi=60.0)
+    queue_size: int = param(2000, "messages waiting for the writer thread before new ones are dropped",
+                            lo=1, hi=1_000_000)
+    depth: int = param(100, "subscription queue depth per topic", lo=1, hi=100_000)
+    discover_period_s: float = param(0.5, "look for new topics this often (s)", lo=0.05, hi=60.0)
+
+
+def dopus_topic_names() -> list[str]:
+    """Every topic-like name defined in dopus_common.topics."""
+    values = (getattr(dopus_topics, n) for n in dir(dopus_topics) if n.isupper())
+    return sorted({v for v in values if isinstance(v, str) and v.startswith("/")})
+
+
+def message_class(type_name: str) -> type:
+    pkg, _, name = type_name.split("/")
+    return getattr(importlib.import_module(f"{pkg}.msg"), name)
+
+
+def _qos_name(policy) -> str:
+    return getattr(policy, "name", str(policy)).lower()
+
+
+class RecorderNode(Node):
+    def __init__(self, **kwargs) -> None:
+        super().__init__("recorder", **kwargs)
+        self.cfg = declare_config(self, RecorderConfig)
+        self.recorder = Recorder(
+            RecorderOptions(self.cfg.path, self.cfg.compression, self.cfg.chunk_kib * 1024,
+                            self.cfg.chunk_period_s, self.cfg.queue_size),
+            on_error=lambda text: self.get_logger().error(f"recorder: {text}", throttle_duration_sec=1.0),
+        )
+        self._wanted = self._wanted_names()
+        self._subs: dict[str, object] = {}
+        self._single_publisher: dict[str, bool] = {}
+        self._gaps = SequenceGaps()
+        self._closed = False
+        self.create_subscription(SweepState, dopus_topics.SWEEP_STATE, self.on_sweep_state, QOS_STATE)
+        self.create_timer(self.cfg.discover_period_s, self.discover)
+        self.diagnostics = Diagnostics(self, "recorder", self.diagnostic_values, warn_fn=self._warning)
+        self.discover()
+
+    def _wanted_names(self) -> set[str] | None:
+        """The names to record, or None for every topic of the graph."""
+        names = list(self.cfg.topics)
+        if "*" in names:
+            return None
+        wanted = {n for n in names if n != "dopus"}
+        if "dopus" in names:
+            wanted |= set(dopus_topic_names())
+        return wanted
+
+    def _wants(self, topic: str) -> bool:
+        return topic not in self.cfg.exclude and (self._wanted is None or topic in self._wanted)
+
+    def discover(self) -> None:
+        """Subscribe to every wanted topic that appeared in the graph since the last look."""
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self._subs:
+                self._single_publisher[topic] = self.count_publishers(topic) == 1
+                continue
+            if not self._wants(topic):
+                continue
+            qos = self._matching_qos(topic)
+            if qos is None:
+                continue  # no publisher yet: its QoS is unknown
+            self._single_publisher[topic] = self.count_publishers(topic) == 1
+            self._subscribe(topic, types[0], qos)
+
+    def _matching_qos(self, topic: str) -> QoSProfile | None:
+        pubs = self.get_publishers_info_by_topic(topic)
+        if not pubs:
+            return None
+        reliable = all(p.qos_profile.reliability == ReliabilityPolicy.RELIABLE for p in pubs)
+        latched = all(p.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for p in pubs)
+        return QoSProfile(
+            history=HistoryPolicy.KEEP_LAST, depth=self.cfg.depth,
+            reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+        )
+
+    def _subscribe(self, topic: str, type_name: str, qos: QoSProfile) -> None:
+        try:
+            cls = message_class(type_name)
+        except (ImportError, AttributeError, ValueError) as err:
+            self._subs[topic] = None
+            self.get_logger().warning(f"recorder: not recording {topic}: type {type_name} not importable ({err})")
+            return
+        metadata = {"type": type_name, "reliability": _qos_name(qos.reliability),
+                    "durability": _qos_name(qos.durability), "depth": str(qos.depth)}
+
+        def on_message(data: bytes, info: dict) -> None:
+            received = info.get("received_timestamp") or time.time_ns()
+            missing = self._gaps.see(topic, info.get("publication_sequence_number"),
+                                     self._single_publisher.get(topic, False))
+            if missing:
+                self.recorder.count_lost("sequence_gap", missing)
+            self.recorder.push(topic, type_name, data, int(received), metadata)
+
+        def on_lost(status) -> None:
+            if not self._single_publisher.get(topic, False):  # else the sequence gaps count them already
+                self.recorder.count_lost("message_lost", int(getattr(status, "total_count_change", 1)))
+
+        self._subs[topic] = self.create_subscription(
+            cls, topic, on_message, qos, raw=True,
+            event_callbacks=SubscriptionEventCallbacks(message_lost=on_lost))
+        self.get_logger().debug(f"recorder: recording {topic} [{type_name}]")
+
+    @property
+    def recorded_topics(self) -> list[str]:
+        return sorted(t for t, s in self._subs.items() if s is not None)
+
+    def on_sweep_state(self, msg: SweepState) -> None:
+        self.recorder.set_sweep(int(msg.sweep_id))
+
+    def diagnostic_values(self) -> dict[str, object]:
+        stats = self.recorder.stats
+        return {"file": self.recorder.current_path or "", "written": stats.written,
+                "dropped": stats.dropped_total, **{f"dropped_{k}": v for k, v in stats.dropped.items()},
+                "topics": len(self.recorded_topics)}
+
+    def _warning(self) -> str:
+        total = self.recorder.stats.dropped_total
+        return f"{total} messages dropped" if total else ""
+
+    def close(self) -> None:
+        """Finish the file (idempotent) and log what was written and dropped."""
+        if self._closed:
+            return
+        self._closed = True
+        stats = self.recorder.close()
+        dropped = ", ".join(f"{k} {v}" for k, v in stats.dropped.items()) or "none"
+        text = (f"recorder: wrote {stats.written} messages on {len(stats.per_topic)} topics to "
+                f"{', '.join(stats.files) or 'no file'}; dropped {stats.dropped_total} ({dropped})")
+        if self.context.ok():
+            self.get_logger().info(text)
+        else:  # after Ctrl-C the context is gone and the logger could not reach /rosout
+            print(f"[recorder] {text}", file=sys.stderr, flush=True)
+
+    def destroy_node(self) -> None:
+        self.close()
+        super().destroy_node()
+
+
+NODE = RecorderNode
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(RecorderNode, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,172 @@
+"""Replay a recording into the graph: the recorded serialized bytes, with their original timing.
+
+``replay(path, rate=1.0, topics=None)`` creates one publisher per recorded topic (message class
+from the schema name, QoS from the recorder's channel metadata), waits briefly for subscribers to
+match, and publishes each message's raw bytes when it is due (``rate`` 2 = twice as fast, 0 = as fast
+as possible). With ``clock=True`` it also publishes /clock from the recorded publish times (header
+stamps), unless /clock itself was recorded and is replayed. As a node (``ReplayNode``) it replays
+its ``path`` parameter once from a timer and then idles.
+"""
+
+from __future__ import annotations
+
+import sys
+import threading
+import time
+from dataclasses import dataclass
+
+import rclpy
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+
+from dopus_common import topics as dopus_topics
+from dopus_common.config import param
+from dopus_common.ros import QOS_CLOCK, declare_config, run_node
+from dopus_mapping.nodes.recorder import message_class
+from dopus_mapping.replay import RecordedMessage, ReplayClock, ReplayStats, read_messages
+
+
+@dataclass
+class ReplayConfig:
+    """What to replay and how fast."""
+
+    path: str = param("", "MCAP file to replay ('' = nothing)")
+    rate: float = param(1.0, "speed factor (2 = twice as fast, 0 = as fast as possible)", lo=0.0, hi=1000.0)
+    topics: list = param(["*"], "topics to replay ('*' = all)")
+    clock: bool = param(False, "publish /clock from the recorded header stamps")
+    match_timeout_s: float = param(2.0, "wait up to this long for subscribers before publishing (s)",
+                                   lo=0.0, hi=60.0)
+
+
+def recorded_qos(metadata: dict[str, str], min_depth: int = 100) -> QoSProfile:
+    """The QoS the recorder saw on the topic (reliable, volatile when not recorded).
+
+    The history is at least ``min_depth`` deep (transient-local topics keep their depth), so a
+    subscriber that matches a little late, or a burst at rate 0, still gets every reliable message.
+    """
+    reliable = metadata.get("reliability", "reliable") != "best_effort"
+    latched = metadata.get("durability", "volatile") == "transient_local"
+    depth = max(1, int(metadata.get("depth", "1")))
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST, depth=depth if latched else max(depth, min_depth),
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+    )
+
+
+def _publishers(node: Node, messages: list[RecordedMessage], stats: ReplayStats) -> dict[str, object]:
+    pubs: dict[str, object] = {}
+    for msg in messages:
+        if msg.topic in pubs or msg.topic in stats.skipped_topics:
+            continue
+        try:
+            cls = message_class(msg.type_name)
+        except (ImportError, AttributeError, ValueError):
+            stats.skipped_topics.append(msg.topic)
+            continue
+        pubs[msg.topic] = node.create_publisher(cls, msg.topic, recorded_qos(msg.metadata))
+    return pubs
+
+
+def _wait_for_subscribers(pubs: dict[str, object], timeout_s: float, settle_s: float = 0.2) -> None:
+    """Wait until every publisher has a subscriber (or ``timeout_s``), then ``settle_s`` more.
+
+    A publisher sees a subscriber before that subscriber has matched the publisher; the pause lets
+    discovery finish both ways before the first message goes out.
+    """
+    if timeout_s <= 0:
+        return
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline and any(p.get_subscription_count() == 0 for p in pubs.values()):
+        time.sleep(0.02)
+    time.sleep(settle_s)
+
+
+def replay(path: str, rate: float = 1.0, topics: list[str] | None = None, clock: bool = False,
+           node: Node | None = None, match_timeout_s: float = 2.0,
+           stop: threading.Event | None = None) -> ReplayStats:
+    """Publish a recording into the graph; uses ``node`` (or a temporary one on the default context)."""
+    own = node is None
+    if own:
+        node = rclpy.create_node("dopus_replay")
+    stats = ReplayStats()
+    try:
+        messages = read_messages(path, topics)
+        pubs = _publishers(node, messages, stats)
+        clock_pub = None
+        if clock and dopus_topics.CLOCK not in pubs:
+            clock_pub = node.create_publisher(Clock, dopus_topics.CLOCK, QOS_CLOCK)
+        _wait_for_subscribers(pubs, match_timeout_s)
+        _publish_all(messages, pubs, clock_pub, rate, stats, stop)
+    finally:
+        if own:
+            node.destroy_node()
+    return stats
+
+
+def _publish_all(messages: list[RecordedMessage], pubs: dict[str, object], clock_pub, rate: float,
+                 stats: ReplayStats, stop: threading.Event | None) -> None:
+    if not messages:
+        return
+    timer = ReplayClock(messages[0].log_time_ns, rate)
+    t0, newest_stamp = time.monotonic(), 0
+    for msg in messages:
+        if stop is not None and stop.is_set():
+            break
+        pub = pubs.get(msg.topic)
+        if pub is None:
+            continue
+        stats.max_lateness_s = max(stats.max_lateness_s, timer.wait(msg.log_time_ns))
+        if clock_pub is not None and msg.publish_time_ns > newest_stamp:
+            newest_stamp = msg.publish_time_ns
+            clock_pub.publish(_clock(newest_stamp))
+        pub.publish(msg.data)
+        stats.messages += 1
+        stats.per_topic[msg.topic] = stats.per_topic.get(msg.topic, 0) + 1
+    stats.duration_s = time.monotonic() - t0
+    stats.recorded_duration_s = (messages[-1].log_time_ns - messages[0].log_time_ns) * 1e-9
+
+
+def _clock(stamp_ns: int) -> Clock:
+    msg = Clock()
+    msg.clock.sec, msg.clock.nanosec = stamp_ns // 1_000_000_000, stamp_ns % 1_000_000_000
+    return msg
+
+
+class ReplayNode(Node):
+    """Replays ``path`` once (in its own thread, so the node keeps spinning), then idles."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("replay", **kwargs)
+        self.cfg = declare_config(self, ReplayConfig)
+        self.stats: ReplayStats | None = None
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        if self.cfg.path:
+            self._thread = threading.Thread(target=self._run, daemon=True)
+            self._thread.start()
+
+    def _run(self) -> None:
+        topics = None if "*" in self.cfg.topics else list(self.cfg.topics)
+        self.stats = replay(self.cfg.path, self.cfg.rate, topics, self.cfg.clock, node=self,
+                            match_timeout_s=self.cfg.match_timeout_s, stop=self._stop)
+        self.get_logger().info(f"replay: {self.stats.messages} messages from {self.cfg.path} "
+                               f"in {self.stats.duration_s:.1f} s")
+
+    def destroy_node(self) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=5.0)
+        super().destroy_node()
+
+
+NODE = ReplayNode
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(ReplayNode, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

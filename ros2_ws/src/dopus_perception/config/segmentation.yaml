@@ -1,0 +1,9 @@
+# segmentation node (dopus_perception.nodes.segmentation): every key is a ROS parameter declared from the config dataclass(es)
+# (dopus_common.ros.declare_config); ranges and descriptions live there.
+segmentation:
+  ros__parameters:
+    # SegmentationNodeConfig
+    checkpoint: ""  # checkpoint file (empty: the package's weights/dopusnet4.pt)
+    device: auto  # where the model runs
+    backend: auto  # inference backend (auto: fastest that builds)
+    num_threads: 0  # torch intra-op CPU threads (0: torch default)

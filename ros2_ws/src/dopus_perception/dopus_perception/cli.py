@@ -1,0 +1,142 @@
+"""``./dopus train``, ``./dopus evaluate`` and ``./dopus loocv``: the segmentation models' training commands.
+
+torch is imported only when a command runs, so ``./dopus --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from pathlib import Path
+
+from .training.presets import PRESETS
+
+THREADS_HELP = ("torch CPU threads (default 1: on a shared 2-core machine two threads can be 15x slower; "
+                "0 = torch default)")
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    _add_train(subparsers)
+    _add_evaluate(subparsers)
+    _add_loocv(subparsers)
+
+
+def _add_common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--data", type=Path, required=True, help="folder of volunteer_<id>.h5 files (./dopus dataset)")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--device", default="auto", help="auto (CUDA when present), cpu, cuda, cuda:N")
+
+
+def _add_preset(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--preset", default="cpu", choices=sorted(PRESETS),
+                   help="training recipe (default cpu; paper = the paper's recipe, for a GPU)")
+    p.add_argument("--epochs", type=int, default=None, help="override the preset's maximum number of epochs")
+    p.add_argument("--seed", type=int, default=None, help="override the preset's seed")
+
+
+def _add_train(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("train", help="train one segmentation model on one LOOCV fold")
+    p.add_argument("--model", default="dopusnet4", help="registry name (dopus_perception.models.MODEL_NAMES)")
+    p.add_argument("--fold", type=int, required=True, help="volunteer held out (0-6); -1 = train on all of 0-6")
+    _add_preset(p)
+    _add_common(p)
+    p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
+    p.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
+    p.add_argument("--fp16-weights", action="store_true", help="store best.pt in float16 (half the size)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar or log on the terminal")
+    p.set_defaults(func=cmd_train)
+
+
+def _add_evaluate(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("evaluate", help="per-frame Dice/IoU of a checkpoint on volunteer files")
+    p.add_argument("--checkpoint", type=Path, default=None, help="checkpoint (default: the shipped weights)")
+    p.add_argument("--volunteer", type=int, nargs="+", default=None, help="volunteer id(s) (default: every file)")
+    p.add_argument("--batch", type=int, default=8, help="sequences streamed side by side")
+    p.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
+    _add_common(p)
+    p.set_defaults(func=cmd_evaluate)
+
+
+def _add_loocv(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("loocv", help="train + evaluate every fold of several models; Table III")
+    p.add_argument("--models", nargs="+", required=True, help="registry names, e.g. unet_b unet_bd dopusnet4")
+    p.add_argument("--folds", type=int, nargs="+", default=None, help="folds to run (default 0-6)")
+    p.add_argument("--jobs", type=int, default=1, help="folds trained in parallel processes")
+    p.add_argument("--threads", type=int, default=0, help="torch threads per fold (0 = cores // jobs)")
+    _add_preset(p)
+    _add_common(p)
+    p.set_defaults(func=cmd_loocv)
+
+
+def _command() -> str:
+    return shlex.join(["./dopus", *sys.argv[1:]])
+
+
+def _preset(args: argparse.Namespace):
+    from .training.presets import get_preset
+
+    return get_preset(args.preset, max_epochs=args.epochs, seed=args.seed)
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    from dopus_common.config import ConfigError
+
+    from .models import UnknownModelError, model_spec
+    from .training.data import DataError
+    from .training.train import TrainError, TrainJob, train
+
+    try:
+        model_spec(args.model)
+        job = TrainJob(model=args.model, fold=args.fold, data=args.data, out=args.out, preset=_preset(args),
+                       resume=args.resume, device=args.device, threads=args.threads,
+                       fp16_weights=args.fp16_weights, quiet=args.quiet, command=_command())
+        metrics = train(job)
+    except (ConfigError, DataError, TrainError, UnknownModelError) as err:
+        print(f"train: {err}", file=sys.stderr)
+        return 2
+    print(f"best epoch {metrics['best_epoch']}: val loss {metrics['best_val_loss']:.4f}, "
+          f"val dice {metrics['best_val_dice']:.4f} ({metrics['stop_reason']}); wrote {args.out}/best.pt")
+    return 0
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    import torch
+
+    from .checkpoint import CheckpointError
+    from .training.data import DataError
+    from .training.evaluate import evaluate
+
+    if args.threads > 0:
+        torch.set_num_threads(args.threads)
+    try:
+        result = evaluate(args.data, args.out, args.checkpoint, args.volunteer, args.device, args.batch)
+    except (CheckpointError, DataError) as err:
+        print(f"evaluate: {err}", file=sys.stderr)
+        return 2
+    print(f"{result['model_name']}: {result['frames']} frames, Dice {result['dice_mean']:.3f} "
+          f"({result['dice_sd']:.3f}), IoU {result['iou_mean']:.3f} ({result['iou_sd']:.3f})")
+    for vid, s in result["per_volunteer"].items():
+        print(f"  volunteer {vid}: Dice {s['dice_mean']:.3f} ({s['dice_sd']:.3f}), IoU {s['iou_mean']:.3f}")
+    print(f"wrote {args.out}/evaluation.json, per_frame.csv, evaluation.png")
+    return 0
+
+
+def cmd_loocv(args: argparse.Namespace) -> int:
+    from dopus_common.config import ConfigError
+
+    from .checkpoint import CheckpointError
+    from .models import UnknownModelError
+    from .training.data import LOOCV_VOLUNTEERS, DataError
+    from .training.loocv import run_loocv, table_markdown
+    from .training.train import TrainError
+
+    try:
+        table = run_loocv(args.models, _preset(args), args.data, args.out, args.jobs,
+                          args.folds or LOOCV_VOLUNTEERS, args.device, _command(), args.threads)
+    except (ConfigError, DataError, TrainError, UnknownModelError, CheckpointError) as err:
+        print(f"loocv: {err}", file=sys.stderr)
+        return 2
+    print(table_markdown(table))
+    print(f"wrote {args.out}/table3.md and table3.json")
+    return 0

@@ -1,0 +1,102 @@
+"""HSV split node: scanner screen in, duplex frame (B-mode + grey Doppler at network resolution) out.
+
+Subscribes ``/sim/screen`` (sensor_msgs/Image bgr8), ``/robot/probe_pose`` (the image-frame pose; the
+one nearest the screen's stamp goes into the frame, zero-stamped when none is known) and
+``/robot/sweep_state`` (its ``sweep_id`` is copied into each frame). Publishes ``/perception/duplex``
+with the screen's header (stamp and frame_id copied through). A screen of the wrong encoding, size or
+step is dropped with one log line and counted; the node keeps running. Parameters:
+``dopus_perception.hsv.HsvSplitConfig`` (config/hsv_split.yaml).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+from geometry_msgs.msg import PoseStamped
+from rclpy.node import Node
+from sensor_msgs.msg import Image
+
+from dopus_common import screen, topics
+from dopus_common.ros import (
+    QOS_FRAMES,
+    QOS_STATE,
+    QOS_STREAM,
+    Diagnostics,
+    DropCounter,
+    ImageError,
+    array_to_image,
+    declare_config,
+    image_to_array,
+    run_node,
+    stamp_key,
+)
+from dopus_msgs.msg import DuplexFrame, SweepState
+from dopus_perception.hsv import HsvSplitConfig, ScreenError, split_screen
+
+POSE_HISTORY = 64  # ~0.6 s of poses at 100 Hz
+
+
+def nearest_pose(poses: deque[PoseStamped], stamp_ns: int) -> PoseStamped:
+    """The pose whose stamp is closest to ``stamp_ns``; a zero-stamped identity pose when none."""
+    if not poses:
+        pose = PoseStamped()
+        pose.pose.orientation.w = 1.0
+        return pose
+    return min(poses, key=lambda p: abs(stamp_key(p.header.stamp) - stamp_ns))
+
+
+class HsvSplitNode(Node):
+    """Thin ROS shell around :func:`dopus_perception.hsv.split_screen`."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("hsv_split", **kwargs)
+        self.cfg = declare_config(self, HsvSplitConfig)
+        self.inputs = DropCounter(self)
+        self.published = 0
+        self.sweep_id = 0
+        self._poses: deque[PoseStamped] = deque(maxlen=POSE_HISTORY)
+        self._spacing = screen.mm_per_px(self.cfg.output_width, self.cfg.output_height)
+        self._pub = self.create_publisher(DuplexFrame, topics.DUPLEX, QOS_FRAMES)
+        self.create_subscription(Image, topics.SCREEN, self.on_screen, QOS_FRAMES)
+        self.create_subscription(PoseStamped, topics.PROBE_POSE, self.on_pose, QOS_STREAM)
+        self.create_subscription(SweepState, topics.SWEEP_STATE, self.on_sweep_state, QOS_STATE)
+        self._diagnostics = Diagnostics(self, "hsv_split", self._diagnostic_values)
+
+    def on_pose(self, msg: PoseStamped) -> None:
+        self._poses.append(msg)
+
+    def on_sweep_state(self, msg: SweepState) -> None:
+        self.sweep_id = int(msg.sweep_id)
+
+    def on_screen(self, msg: Image) -> None:
+        try:
+            img = image_to_array(msg, ("bgr8",), (self.cfg.screen_height, self.cfg.screen_width))
+            bmode, doppler = split_screen(img, self.cfg)
+        except (ImageError, ScreenError) as err:
+            self.inputs.drop("screen", str(err))
+            return
+        self._pub.publish(self.duplex_message(msg, bmode, doppler))
+        self.published += 1
+
+    def duplex_message(self, screen_msg: Image, bmode, doppler) -> DuplexFrame:
+        header = screen_msg.header
+        out = DuplexFrame(header=header, screen_stamp=header.stamp, sweep_id=self.sweep_id,
+                          mm_per_px_x=float(self._spacing[0]), mm_per_px_y=float(self._spacing[1]))
+        out.bmode = array_to_image(bmode, "mono8", header)
+        out.doppler = array_to_image(doppler, "mono8", header)
+        out.probe_pose = nearest_pose(self._poses, stamp_key(header.stamp))
+        return out
+
+    def _diagnostic_values(self) -> dict[str, object]:
+        return {"frames": self.published, "dropped_screens": self.inputs.total, "sweep_id": self.sweep_id}
+
+
+NODE = HsvSplitNode
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(HsvSplitNode, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,23 @@
+# Frame-grabber node (dopus_sim.nodes.frame_grabber); every key is a field of
+# dopus_sim.grabber.FrameGrabberConfig (declared through dopus_common.ros.declare_config).
+frame_grabber:
+  ros__parameters:
+    volunteer: 0
+    fps: 10.0
+    publish_clock: false        # true when no other node (the robot) drives /clock
+    real_time_factor: 1.0
+    start_time_s: 0.0
+    source: auto                # auto: scripted sweep until the robot's first probe pose
+    input_timeout_s: 1.0
+    script_branch: radial
+    script_start_mm: 20.0
+    script_speed_mm_s: 10.0
+    script_frames: 450
+    script_tilt_deg: 0.0
+    script_tilt_wander_deg: 0.0
+    script_force_n: 1.0
+    script_seed: 0
+    frame_id: image
+    velocity_scale_cm_s: 15.0
+    wall_filter_cm_s: 1.2
+    colour_gain_db: 0.0

@@ -1,0 +1,131 @@
+"""Frame-grabber node: publishes the simulated scanner's screen and the artery label at 10 fps of ROS time.
+
+Publishes ``/sim/screen`` (sensor_msgs/Image bgr8, 1600 × 900) and ``/sim/label`` (mono8, 497 × 733,
+the Doppler/B-mode pane geometry, evaluation only) with the same stamp. Subscribes the robot's
+``/robot/probe_pose`` (geometry_msgs/PoseStamped: the image frame in the world, x lateral, y depth,
+z the image-plane normal, position = probe face centre, metres) and ``/robot/contact_wrench``
+(geometry_msgs/WrenchStamped; the force magnitude is the contact force). Without them (``source``
+auto/script) it follows a scripted sweep over the artery. With ``publish_clock`` it drives time
+itself: every tick advances the simulated time by 1/fps and publishes ``/clock``.
+All parameters come from ``dopus_sim.grabber.FrameGrabberConfig`` (see config/frame_grabber.yaml).
+"""
+
+from __future__ import annotations
+
+import sys
+
+from geometry_msgs.msg import PoseStamped, WrenchStamped
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import Image
+from std_msgs.msg import Header
+
+from dopus_common import topics
+from dopus_common.ros import (
+    QOS_CLOCK,
+    QOS_FRAMES,
+    QOS_STREAM,
+    Diagnostics,
+    DropCounter,
+    array_to_image,
+    declare_config,
+    pose_to_arrays,
+    run_node,
+    sec_to_stamp,
+    stamp_to_sec,
+)
+from dopus_sim.grabber import FrameGrabberConfig, GrabberCore
+
+
+class FrameGrabber(Node):
+    """Thin ROS shell around :class:`dopus_sim.grabber.GrabberCore`."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("frame_grabber", **kwargs)
+        self.cfg = declare_config(self, FrameGrabberConfig)
+        self.core = GrabberCore(self.cfg)
+        self.drops = DropCounter(self)
+        self.screen_pub = self.create_publisher(Image, topics.SCREEN, QOS_FRAMES)
+        self.label_pub = self.create_publisher(Image, topics.LABEL, QOS_FRAMES)
+        inputs = MutuallyExclusiveCallbackGroup()   # robot inputs are not starved by a busy render timer
+        self.create_subscription(PoseStamped, topics.PROBE_POSE, self.on_pose, QOS_STREAM, callback_group=inputs)
+        self.create_subscription(WrenchStamped, topics.CONTACT_WRENCH, self.on_wrench, QOS_STREAM,
+                                 callback_group=inputs)
+        self.published = 0
+        self.closing = False
+        self.sim_time = self.cfg.start_time_s
+        if self.cfg.publish_clock:
+            self.clock_pub = self.create_publisher(Clock, topics.CLOCK, QOS_CLOCK)
+            period = 1.0 / (self.cfg.fps * self.cfg.real_time_factor)
+        else:
+            self.clock_pub = None
+            period = 1.0 / self.cfg.fps
+        self.timer = self.create_timer(period, self.tick)
+        self.diagnostics = Diagnostics(self, "frame_grabber", self.diag_values)
+        self.get_logger().info(
+            f"volunteer {self.cfg.volunteer}, {self.cfg.fps:g} fps, source {self.cfg.source}, "
+            f"{'driving /clock' if self.clock_pub else 'following ROS time'}")
+
+    def diag_values(self) -> dict[str, object]:
+        return {"frames": self.published, "dropped": self.drops.total,
+                "input": "robot" if self.core.using_robot else "script"}
+
+    def on_pose(self, msg: PoseStamped) -> None:
+        try:
+            position, rotation = pose_to_arrays(msg.pose)
+            self.core.set_pose(stamp_to_sec(msg.header.stamp), position, rotation)
+        except ValueError as err:
+            self.drops.drop("pose", str(err))
+
+    def on_wrench(self, msg: WrenchStamped) -> None:
+        f = msg.wrench.force
+        try:
+            self.core.set_force(stamp_to_sec(msg.header.stamp), [f.x, f.y, f.z])
+        except ValueError as err:
+            self.drops.drop("wrench", str(err))
+
+    def now_s(self) -> float:
+        if self.clock_pub is None:
+            return self.get_clock().now().nanoseconds * 1e-9
+        self.sim_time += 1.0 / self.cfg.fps
+        self.clock_pub.publish(Clock(clock=sec_to_stamp(self.sim_time)))
+        return self.sim_time
+
+    def tick(self) -> None:
+        try:
+            self._tick()
+        except Exception:
+            if not self.closing:   # a frame in flight while the node is destroyed is not an error
+                raise
+
+    def _tick(self) -> None:
+        if self.closing:
+            return
+        t = self.now_s()
+        result = self.core.frame(t)
+        if isinstance(result, str):
+            self.drops.drop("frame", result)
+            return
+        if self.closing:   # destroyed while rendering (the render takes tens of ms)
+            return
+        header = Header(stamp=sec_to_stamp(t), frame_id=self.cfg.frame_id)
+        self.screen_pub.publish(array_to_image(result.screen, "bgr8", header))
+        self.label_pub.publish(array_to_image(result.label, "mono8", header))
+        self.published += 1
+
+    def destroy_node(self) -> None:
+        self.closing = True
+        self.timer.cancel()
+        super().destroy_node()
+
+
+NODE = FrameGrabber
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(FrameGrabber, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
