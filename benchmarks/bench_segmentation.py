@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import sys
 import time
@@ -29,7 +30,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from dopus_perception.checkpoint import DEFAULT_CHECKPOINT, load_checkpoint
+from dopus_perception.checkpoint import DEFAULT_CHECKPOINT, load_checkpoint, save_checkpoint
 from dopus_perception.hsv import split_screen
 from dopus_perception.inference import BACKENDS, BackendError, bf16_supported
 from dopus_perception.models import build_model
@@ -70,8 +71,8 @@ def synthetic_sequence(n: int, size: int = 320, seed: int = 0) -> Iterator[tuple
         yield np.clip(bmode, 0, 255).astype(np.uint8), np.clip(dop, 0, 255).astype(np.uint8), label
 
 
-def simulator_frames(n: int) -> list[Frame] | None:
-    """``n`` consecutive frames of a scripted radial sweep, split from the simulated screen; None without dopus_sim."""
+def simulator_screens(n: int) -> list[np.ndarray] | None:
+    """``n`` consecutive screens of a scripted radial sweep of the simulator; None without dopus_sim."""
     try:
         from dopus_sim.anatomy import BUILTIN_IDS, make_volunteer
         from dopus_sim.sweep import SweepPlan, sweep_frames
@@ -79,7 +80,7 @@ def simulator_frames(n: int) -> list[Frame] | None:
         return None
     volunteer = make_volunteer(BUILTIN_IDS[0])
     plan = SweepPlan.random(volunteer, "radial", np.random.default_rng(0), frames=n)
-    return [split_screen(f.screen) for f in sweep_frames(volunteer, plan)]
+    return [f.screen for f in sweep_frames(volunteer, plan)]
 
 
 def to_input(frames: list[Frame]) -> list[torch.Tensor]:
@@ -198,6 +199,65 @@ def hsv_split_ms(reps: int = 50) -> float:
     return statistics.median(ts)
 
 
+def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps: float = 10.0) -> dict:
+    """Screen published -> mask received, through the HSV split and segmentation nodes in one process (DDS)."""
+    import tempfile
+    import threading
+    from pathlib import Path
+
+    import rclpy
+    from rclpy.executors import MultiThreadedExecutor
+    from rclpy.node import Node
+    from rclpy.parameter import Parameter
+    from sensor_msgs.msg import Image
+    from std_msgs.msg import Header
+
+    from dopus_common import topics
+    from dopus_common.ros import QOS_FRAMES, array_to_image, sec_to_stamp, stamp_key
+    from dopus_perception.checkpoint import save_checkpoint
+    from dopus_perception.nodes.hsv_split import HsvSplitNode
+    from dopus_perception.nodes.segmentation import SegmentationNode
+
+    sent: dict[int, float] = {}
+    got: dict[int, float] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = save_checkpoint(Path(tmp) / "bench.pt", model)
+        context = rclpy.Context()
+        rclpy.init(context=context, domain_id=100 + os.getpid() % 100)
+        params = [Parameter("checkpoint", value=str(path)), Parameter("backend", value=backend)]
+        nodes = [HsvSplitNode(context=context), SegmentationNode(context=context, parameter_overrides=params),
+                 Node("bench_probe", context=context)]
+        probe = nodes[-1]
+        pub = probe.create_publisher(Image, topics.SCREEN, QOS_FRAMES)
+        probe.create_subscription(Image, topics.MASK, lambda m: got.setdefault(stamp_key(m.header.stamp),
+                                                                               time.perf_counter()), QOS_FRAMES)
+        executor = MultiThreadedExecutor(num_threads=4, context=context)
+        for node in nodes:
+            executor.add_node(node)
+        threading.Thread(target=executor.spin, daemon=True).start()
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and not (pub.get_subscription_count() and probe.count_publishers(topics.MASK)
+                                                   and nodes[0].count_subscribers(topics.DUPLEX)):
+            time.sleep(0.05)
+        images = [array_to_image(s, "bgr8") for s in screens]
+        start = time.perf_counter()
+        for i, img in enumerate(images):
+            img.header = Header(stamp=sec_to_stamp(i / fps), frame_id="image")
+            time.sleep(max(0.0, start + i / fps - time.perf_counter()))
+            sent[stamp_key(img.header.stamp)] = time.perf_counter()
+            pub.publish(img)
+        time.sleep(1.0)
+        dropped = nodes[1].frames_dropped
+        executor.shutdown()
+        for node in nodes:
+            node.destroy_node()
+        context.try_shutdown()
+    lat = sorted((got[k] - t) * 1e3 for k, t in sent.items() if k in got)
+    return {"median_ms": statistics.median(lat) if lat else float("nan"),
+            "p99_ms": lat[min(len(lat) - 1, int(0.99 * len(lat)))] if lat else float("nan"),
+            "frames": len(sent), "masks": len(lat), "dropped": dropped}
+
+
 def load_model(args: argparse.Namespace, frames: list[Frame]) -> tuple[nn.Module, str]:
     path = args.checkpoint or (DEFAULT_CHECKPOINT if DEFAULT_CHECKPOINT.exists() else None)
     if path is not None:
@@ -209,6 +269,8 @@ def load_model(args: argparse.Namespace, frames: list[Frame]) -> tuple[nn.Module
     if args.fit_steps:
         model = quick_fit(model, args.fit_steps)
         how = f"quick fit, {args.fit_steps} steps on synthetic sequences"
+        if args.save_fit:
+            save_checkpoint(args.save_fit, model, provenance={"quick_fit_steps": args.fit_steps, "data": "synthetic"})
     else:
         model = calibrate(model, frames[:12])
         how += ", BN calibrated, head bias for 5 % vessel"
@@ -235,6 +297,10 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--backends", nargs="*", default=None, help=f"default: {' '.join(CPU_BACKENDS)} (+ CUDA)")
     p.add_argument("--fit-steps", type=int, default=0)
     p.add_argument("--synthetic", action="store_true", help="synthetic frames even when dopus_sim is present")
+    p.add_argument("--graph", type=int, default=0, metavar="N",
+                   help="also time N simulator screens at 10 fps through the HSV split + segmentation nodes")
+    p.add_argument("--graph-backend", default="auto")
+    p.add_argument("--save-fit", default=None, help="save the --fit-steps weights as a checkpoint here")
     p.add_argument("--json", default=None, help="also write the results to this file")
     return p.parse_args()
 
@@ -243,9 +309,10 @@ def main() -> int:
     args = parse_args()
     torch.set_num_threads(args.threads)
     torch.set_flush_denormal(True)
-    frames = None if args.synthetic or args.size != 320 else simulator_frames(args.frames)
-    source = "simulator (dopus_sim)" if frames else "synthetic"
-    frames = frames or [(b, d) for b, d, _ in synthetic_sequence(args.frames, args.size, seed=1)]
+    screens = None if args.synthetic or args.size != 320 else simulator_screens(args.frames)
+    source = "simulator (dopus_sim)" if screens else "synthetic"
+    frames = [split_screen(s) for s in screens] if screens else [
+        (b, d) for b, d, _ in synthetic_sequence(args.frames, args.size, seed=1)]
     model, weights = load_model(args, frames)
     names = args.backends or [n for n in CPU_BACKENDS if bf16_supported() or "bf16" not in n]
     if "eager_fp32" not in names:
@@ -253,7 +320,8 @@ def main() -> int:
     if torch.cuda.is_available() and not args.backends:
         names += ["cuda_fp32", "cuda_fp16"]
     print(f"model {args.model}, {args.size}x{args.size}, {torch.get_num_threads()} threads, weights: {weights}; "
-          f"frames: {source}, {len(frames)} per sequence x {args.rounds} rounds", flush=True)
+          f"frames: {source}, {len(frames)} per sequence x {args.rounds} rounds; load average "
+          f"{os.getloadavg()[0]:.1f}", flush=True)
     results = measure(build_segmenters(model, names, args.size), frames, args.rounds)
     print_table(results, "eager_fp32")
     print(f"HSV split (1600x900 screen -> 2 x {args.size}^2): {hsv_split_ms():.2f} ms median")
@@ -261,6 +329,17 @@ def main() -> int:
         if name in results:
             print(f"GPU {torch.cuda.get_device_name()}: {name} {results[name]['median_ms']:.2f} ms "
                   f"vs the paper's {PAPER_GPU_MS:.0f} ms (GTX Titan X)")
+    print(f"load average at the end: {os.getloadavg()[0]:.1f} (other processes share these CPUs)")
+    if args.graph:
+        graph_screens = simulator_screens(args.graph)
+        if graph_screens is None:
+            print("graph: needs dopus_sim for screens; skipped")
+        else:
+            g = graph_latency(model, args.graph_backend, graph_screens)
+            results["graph"] = g
+            print(f"graph (screen published -> mask received, backend {args.graph_backend}): median "
+                  f"{g['median_ms']:.1f} ms, p99 {g['p99_ms']:.1f} ms, {g['masks']}/{g['frames']} masks, "
+                  f"{g['dropped']} frames dropped by the segmenter")
     if args.json:
         with open(args.json, "w") as fh:
             json.dump({"args": vars(args), "weights": weights, "frames": source, "results": results}, fh, indent=1)

@@ -131,3 +131,33 @@ def test_frames_without_a_pose_are_dropped(make_node, ros_context, executor, spi
     assert node.vessel.slices == 0
     executor.remove_node(peer)
     peer.destroy_node()
+
+
+def test_a_new_sweep_writes_the_old_one_and_starts_afresh(make_node, ros_context, executor, spin_until, tmp_path):
+    node = make_node(CompoundingNode, output_dir=str(tmp_path), sweep_subdirs=True, compound_label=False,
+                     cloud_period_s=0.0)
+    peer = rclpy.create_node("peer", context=ros_context)
+    executor.add_node(peer)
+    pose_pub = peer.create_publisher(PoseStamped, topics.PROBE_POSE, QOS_STREAM)
+    mask_pub = peer.create_publisher(Image, topics.MASK, QOS_FRAMES)
+    state_pub = peer.create_publisher(SweepState, topics.SWEEP_STATE, QOS_STATE)
+    assert spin_until(executor, lambda: mask_pub.get_subscription_count() and pose_pub.get_subscription_count()
+                      and state_pub.get_subscription_count(), 10.0)
+    state_pub.publish(_sweep_state(SweepState.STATE_MOVING, sweep_id=1))
+    assert spin_until(executor, lambda: node.sweep_id == 1, 5.0)
+    poses, labels = _frames()
+    for k in range(3):
+        pose_pub.publish(_pose_msg(poses[k], 1.0 + k))
+        assert spin_until(executor, lambda k=k: len(node._poses) > k, 5.0)
+        mask_pub.publish(_image(_mask(labels[k]), 1.0 + k))
+        assert spin_until(executor, lambda k=k: node.vessel.slices > k, 5.0)
+    state_pub.publish(_sweep_state(SweepState.STATE_MOVING, sweep_id=2))
+    assert spin_until(executor, lambda: (tmp_path / "sweep_1" / "compounding.json").exists(), 10.0)
+    assert spin_until(executor, lambda: node.sweep_id == 2 and node.vessel.slices == 0, 5.0)
+    assert json.loads((tmp_path / "sweep_1" / "compounding.json").read_text())["frames"] == 3
+    state_pub.publish(_sweep_state(SweepState.STATE_DONE, sweep_id=2))
+    assert spin_until(executor, lambda: node.sweep_state == SweepState.STATE_DONE, 5.0)
+    mask_pub.publish(_image(_mask(labels[3]), 9.0))  # after the sweep: not part of it
+    assert spin_until(executor, lambda: node.skipped["mask"] == 1, 5.0)
+    executor.remove_node(peer)
+    peer.destroy_node()

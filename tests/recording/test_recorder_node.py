@@ -142,7 +142,11 @@ def test_sigint_finishes_the_file(ros_context, ros_domain_id, executor, spin_unt
     executor.add_node(peer)
     try:
         sent = _publish_until(peer, executor, spin_until, proc, lambda elapsed: elapsed > 0.5)
-        time.sleep(0.3)
+        def all_in_file() -> bool:  # everything received and in closed chunks before the Ctrl-C
+            recorded = [m.topic for m in read_truncated(path)]
+            return min(recorded.count(topics.SCREEN), recorded.count(topics.PROBE_POSE)) >= sent
+
+        assert spin_until(executor, all_in_file, 20.0)
         proc.send_signal(signal.SIGINT)
         out, _ = proc.communicate(timeout=20)
     finally:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+
 from dopus_common.config import ConfigError, from_dict
 from dopus_control.reid import (
     CancelFanGoal,

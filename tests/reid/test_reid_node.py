@@ -7,16 +7,16 @@ goal; the recovered signal during the dwell ends the occurrence with success and
 from __future__ import annotations
 
 import pytest
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.node import Node
+from std_srvs.srv import SetBool
+
 from dopus_common import topics
 from dopus_common.ros import QOS_STATE, sec_to_stamp
 from dopus_control.nodes.reid import ReidNode
 from dopus_msgs.action import FanMotion
 from dopus_msgs.msg import ReidState, SweepState
 from dopus_perception.nodes.tracker import TrackerNode
-from rclpy.action import ActionServer, CancelResponse, GoalResponse
-from rclpy.node import Node
-from std_srvs.srv import SetBool
-
 from tests.tracking.test_tracker_node import Probe, duplex, segmentation
 
 

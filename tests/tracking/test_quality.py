@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+
 from dopus_perception.quality import (
     REASON_NO_MASK,
     REASON_NO_VALID_TRACK,

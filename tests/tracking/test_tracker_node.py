@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import cv2
 import numpy as np
+from rclpy.node import Node
+
 from dopus_common import topics
 from dopus_common.ros import QOS_FRAMES, array_to_image, sec_to_stamp
 from dopus_msgs.msg import DopplerTracks, DuplexFrame, QualityStatus, SegmentationResult
 from dopus_perception.nodes.tracker import TrackerNode
-from rclpy.node import Node
 
 SIZE = 64
 VESSEL = (32, 30)

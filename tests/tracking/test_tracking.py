@@ -5,6 +5,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 import pytest
+
 from dopus_perception.tracking import DopplerCentre, DopplerTracker, find_doppler_centres
 
 MM_PER_PX = 0.14  # 30 px = 4.2 mm, as in the paper
@@ -155,6 +156,7 @@ def test_config_yaml_lists_every_parameter() -> None:
     from pathlib import Path
 
     import yaml
+
     from dopus_common.config import from_dict
     from dopus_perception.tracking import TrackerConfig
 

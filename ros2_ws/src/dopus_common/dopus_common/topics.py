@@ -39,6 +39,7 @@ ESTOP = "/robot/estop"
 HEARTBEAT = "/robot/command_heartbeat"
 DIAGNOSTICS = "/diagnostics"
 VESSEL_CLOUD = "/compounding/vessel_cloud"
+FAULT_DOPPLER_DROPOUT = "/sim/fault/doppler_dropout"  # std_msgs/Bool, EVENTS: tests remove the colour signal
 
 # services and actions
 START_SWEEP = "/robot/start_sweep"

@@ -21,6 +21,7 @@ compounding:
     pose_buffer: 400  # poses (or duplex frames) kept for matching
     wait_s: 1.0  # a frame waits this long (wall) for its pose before it is dropped (s)
     compound_label: true  # compound /sim/label too, to score the vessel volume
+    active_states_only: true  # once a sweep state is known, compound only while MOVING or PAUSED
     label_shape: [0, 0]  # (H, W) the label is resized to (nearest); [0, 0] = the masks' size
     cloud_period_s: 1.0  # PointCloud2 publication period (s); 0 = never
     cloud_max_points: 50000  # at most this many points per cloud (evenly thinned)

@@ -395,9 +395,6 @@ class Compounder:
         self.final_time_s = 0.0
         self.finalized = False
 
-    def reset(self) -> None:
-        self.__init__(self.cfg)  # type: ignore[misc]
-
     # -- incremental ----------------------------------------------------------------------------
     def add_slice(self, mask: np.ndarray, pose: ImagePose, mm_per_px: tuple[float, float] | None = None) -> None:
         """Compound one (H, W) mask acquired at ``pose``; fills the gap to the previous slice first."""
@@ -487,8 +484,9 @@ class Compounder:
 
     def points_mm(self, surface_only: bool = True, max_points: int = 0) -> np.ndarray:
         """Vessel voxel centres (N, 3) world mm (surface voxels only by default), evenly thinned to ``max_points``."""
-        occ = self.volume.occupied
-        pts = self.volume.points_mm(surface_mask(occ) if surface_only else occ)
+        vol = self.volume.cropped()
+        occ = vol.occupied
+        pts = vol.points_mm(surface_mask(occ) if surface_only else occ)
         if max_points > 0 and len(pts) > max_points:
             pts = pts[np.linspace(0, len(pts) - 1, max_points).astype(np.int64)]
         return pts

@@ -61,14 +61,21 @@ def _edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def taubin_smooth(vertices: np.ndarray, faces: np.ndarray, iterations: int = 10,
                   lam: float = 0.5, mu: float = -0.53) -> np.ndarray:
-    """Taubin λ/μ smoothing (uniform weights) of a mesh's vertices; returns new vertices."""
+    """Taubin λ/μ smoothing (uniform weights) of a mesh's vertices; returns new vertices.
+
+    Every vertex must belong to a face (true of :func:`voxel_surface_mesh`).
+    """
     v = vertices.astype(float).copy()
+    if len(faces) == 0 or iterations <= 0:
+        return v
     src, dst = _edges(faces)
-    count = np.maximum(np.bincount(src, minlength=len(v)), 1).astype(float)
+    order = np.argsort(src, kind="stable")
+    neighbours = dst[order]
+    starts = np.searchsorted(src[order], np.arange(len(v)))
+    count = np.diff(np.append(starts, len(neighbours))).astype(float)[:, None]
 
     def laplacian(x: np.ndarray) -> np.ndarray:
-        mean = np.stack([np.bincount(src, weights=x[dst, i], minlength=len(x)) for i in range(3)], axis=1)
-        return mean / count[:, None] - x
+        return np.add.reduceat(x[neighbours], starts, axis=0) / count - x
 
     for _ in range(iterations):
         v += lam * laplacian(v)

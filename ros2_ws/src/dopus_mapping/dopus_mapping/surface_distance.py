@@ -211,7 +211,7 @@ def render_heatmap(points_mm: np.ndarray, distances_mm: np.ndarray, vmax_mm: flo
     py = ((proj[:, 1].max() - proj[:, 1]) * scale + margin + 30).astype(int)
     values = np.clip(np.nan_to_num(distances_mm, nan=vmax_mm, posinf=vmax_mm) / vmax_mm, 0, 1)
     colours = cv2.applyColorMap((values * 255).astype(np.uint8)[:, None], cv2.COLORMAP_JET)[:, 0, :]
-    radius = max(1, int(round(0.6 * voxel_mm * scale)))
+    radius = max(1, int(round(0.8 * voxel_mm * scale)))
     for i in np.argsort(-proj[:, 2]):  # far to near
         cv2.circle(img, (int(px[i]), int(py[i])), radius, tuple(int(c) for c in colours[i]), -1)
     _colour_bar(img, width - bar_w + 10, margin + 30, height - margin, vmax_mm)

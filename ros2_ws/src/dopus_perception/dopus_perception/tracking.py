@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+
 from dopus_common.config import param, validate
 
 _EPS = 1e-9

@@ -8,6 +8,7 @@ the last two robot poses, or taken from the script.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -74,6 +75,10 @@ class GrabberCore:
         self.cfg = validate(cfg)
         self.volunteer = make_volunteer(cfg.volunteer)
         self.renderer = Renderer(cfg.render_config())
+        # fault injection: a wall filter above every flow velocity removes the colour signal, as a
+        # mis-set scanner would; B-mode and label are unchanged
+        self._dropout_renderer = Renderer(dataclasses.replace(cfg.render_config(), wall_filter_cm_s=50.0))
+        self.doppler_dropout = False
         self._script = None if cfg.source == "robot" else sweep_states(self.volunteer, cfg.sweep_plan())
         self._poses: list[RobotSample] = []
         self._force: RobotSample | None = None
@@ -131,4 +136,5 @@ class GrabberCore:
             st = self._script[self.frames % len(self._script)]
             pose, force, motion = (st.position_m, st.rotation), st.force_n, st.motion
         self.frames += 1
-        return self.renderer.render(self.volunteer, pose, force, time_s, motion)
+        renderer = self._dropout_renderer if self.doppler_dropout else self.renderer
+        return renderer.render(self.volunteer, pose, force, time_s, motion)

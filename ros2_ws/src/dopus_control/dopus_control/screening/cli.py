@@ -23,6 +23,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--ros-domain-id", type=int, default=None)
     p.set_defaults(func=cmd_screen)
 
+    exp = subparsers.add_parser("experiment", help="the paper's experiments on virtual volunteers")
+    kinds = exp.add_subparsers(dest="experiment", metavar="EXPERIMENT")
+    reid = kinds.add_parser("reid", help="Tables IV and V: screenings with and without re-identification")
+    reid.add_argument("--volunteers", type=int, nargs="+", default=[0, 1])
+    reid.add_argument("--runs", type=int, default=10)
+    reid.add_argument("--out", type=Path, default=Path("out/experiment_reid"))
+    reid.add_argument("--checkpoint", default="")
+    reid.add_argument("--backend", default="auto")
+    reid.add_argument("--start-mm", type=float, default=350.0)
+    reid.add_argument("--length-mm", type=float, default=100.0)
+    reid.set_defaults(func=cmd_experiment_reid)
+
 
 def options_from_args(args: argparse.Namespace) -> ScreenOptions:
     return ScreenOptions(
@@ -43,6 +55,20 @@ def cmd_screen(args: argparse.Namespace) -> int:
         print(f"[screen] the sweep did not complete: {report['sweep_end_reason']}")
     print(f"[screen] report: {Path(args.out) / 'report.html'}")
     return code
+
+
+def cmd_experiment_reid(args: argparse.Namespace) -> int:
+    from dopus_control.screening.experiment import run_all, write_results
+
+    base = ScreenOptions(checkpoint=args.checkpoint, backend=args.backend, start_along_mm=args.start_mm,
+                         length_mm=args.length_mm)
+    args.out.mkdir(parents=True, exist_ok=True)
+    reports = run_all(base, args.volunteers, args.runs, args.out)
+    command = (f"./dopus experiment reid --volunteers {' '.join(map(str, args.volunteers))} --runs {args.runs} "
+               f"--out {args.out}")
+    write_results(reports, args.volunteers, args.out, command)
+    print((args.out / "reid_experiment.md").read_text())
+    return 0
 
 
 def _num(value: float | None, digits: int = 3) -> str:

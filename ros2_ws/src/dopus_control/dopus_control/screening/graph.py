@@ -47,7 +47,7 @@ def screening_nodes(opt: ScreenOptions) -> list[NodeSpec]:
         _spec("dopus_perception.nodes.segmentation", checkpoint=opt.checkpoint, backend=opt.backend),
         _spec("dopus_perception.nodes.tracker"),
         _spec("dopus_control.nodes.reid", enabled=opt.reid),
-        _spec("dopus_mapping.nodes.compounding", output_dir=str(out)),
+        _spec("dopus_mapping.nodes.compounding", output_dir=str(out), pose_source="duplex"),
         _spec("dopus_mapping.nodes.recorder", path=str(out / "sweep.mcap"), topics=["dopus"]),
         _spec("dopus_control.nodes.screening", volunteer=opt.volunteer, branch=opt.branch,
               start_along_mm=opt.start_along_mm, length_mm=opt.length_mm),

@@ -137,7 +137,8 @@ def write_report_html(report: dict[str, Any], rec: Recording, recording_path: Pa
         ("Compounded 3D vessel", vessel_figure(out_dir)),
     ]
     body = "".join(f"<h2>{title}</h2>{_img_tag(b64, title)}" for title, b64 in figures if b64)
-    title = f"DopUS screening — volunteer {report['volunteer']} — re-identification {'on' if report['reid_enabled'] else 'off'}"
+    reid = "on" if report["reid_enabled"] else "off"
+    title = f"DopUS screening — volunteer {report['volunteer']} — re-identification {reid}"
     page = f"""<!doctype html><html><head><meta charset="utf-8"><title>{html.escape(title)}</title>
 <style>body{{font-family:sans-serif;margin:2em;max-width:1100px}} img{{max-width:100%}}
 table{{border-collapse:collapse}} th,td{{border:1px solid #ccc;padding:2px 8px;text-align:left}}</style></head>

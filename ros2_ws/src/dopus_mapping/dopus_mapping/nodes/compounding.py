@@ -9,7 +9,9 @@ Inputs
   short buffer; ``duplex``: the ``probe_pose`` a /perception/duplex frame carries for the same
   stamp (with its pixel spacing). A frame waits up to ``wait_s`` for its pose, then is dropped.
 - /robot/sweep_state: DONE (or STOPPED) ends the sweep and writes the results; a new sweep_id
-  starts fresh volumes (after writing the old ones).
+  starts fresh volumes (after writing the old ones). With ``active_states_only`` (default), once a
+  sweep state has been seen, frames arriving while it is neither MOVING nor PAUSED (the approach
+  before the sweep, the lift-off after it) are skipped (counted in ``skipped``).
 
 Outputs
 - /compounding/vessel_cloud (sensor_msgs/PointCloud2, x y z float32 in metres, surface voxels)
@@ -25,7 +27,7 @@ import json
 import sys
 import threading
 import time
-from collections import OrderedDict, deque
+from collections import Counter, OrderedDict, deque
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -70,6 +72,7 @@ class CompoundingNodeConfig:
     wait_s: float = param(1.0, "a frame waits this long (wall) for its pose before it is dropped (s)",
                           lo=0.0, hi=60.0)
     compound_label: bool = param(True, "compound /sim/label too, to score the vessel volume")
+    active_states_only: bool = param(True, "once a sweep state is known, compound only while MOVING or PAUSED")
     label_shape: list = param([0, 0], "(H, W) the label is resized to (nearest); [0, 0] = the masks' size")
     cloud_period_s: float = param(1.0, "PointCloud2 publication period (s); 0 = never", lo=0.0, hi=3600.0)
     cloud_max_points: int = param(50000, "at most this many points per cloud (evenly thinned)", lo=1)
@@ -104,6 +107,8 @@ class CompoundingNode(Node):
         self._mask_shape: tuple[int, int] | None = None
         self._frame_id = self.node_cfg.frame_id
         self.sweep_id: int | None = None
+        self.sweep_state: int | None = None
+        self.skipped: Counter[str] = Counter()
         self.written: dict | None = None
         self.dirty = False
         self._cloud_pub = self.create_publisher(PointCloud2, topics.VESSEL_CLOUD, QOS_FRAMES)
@@ -157,6 +162,9 @@ class CompoundingNode(Node):
             return
         with self._lock:
             self._mask_shape = mask.shape
+            if not self._active():
+                self.skipped["mask"] += 1
+                return
             self._pending["mask"].append(_Pending(stamp_key(msg.header.stamp), mask, None, time.monotonic()))
         self.process_pending()
 
@@ -167,6 +175,9 @@ class CompoundingNode(Node):
             self.drops.drop("label", str(err))
             return
         with self._lock:
+            if not self._active():
+                self.skipped["label"] += 1
+                return
             self._pending["label"].append(_Pending(stamp_key(msg.header.stamp), label, None, time.monotonic()))
         self.process_pending()
 
@@ -177,7 +188,7 @@ class CompoundingNode(Node):
                 if self.dirty:
                     self.write("new sweep")
                 self._reset()
-            self.sweep_id = sweep_id
+            self.sweep_id, self.sweep_state = sweep_id, int(msg.state)
             if msg.state in (SweepState.STATE_DONE, SweepState.STATE_STOPPED) and self.dirty:
                 self.process_pending(force=True)
                 self.write(f"sweep {msg.state_name or msg.state}")
@@ -191,6 +202,11 @@ class CompoundingNode(Node):
         except Exception as err:  # report, keep running
             response.success, response.message = False, f"{type(err).__name__}: {err}"
         return response
+
+    def _active(self) -> bool:
+        """Whether frames arriving now belong to a sweep (always, until a sweep state is seen)."""
+        return (not self.node_cfg.active_states_only or self.sweep_state is None
+                or self.sweep_state in (SweepState.STATE_MOVING, SweepState.STATE_PAUSED))
 
     # ---- matching and compounding -------------------------------------------------------------
     def _pose_for(self, item: _Pending, force: bool) -> tuple[bool, ImagePose | None, tuple[float, float] | None]:
@@ -250,7 +266,8 @@ class CompoundingNode(Node):
         with self._lock:
             opts = OutputOptions(self.node_cfg.mesh_format, self.node_cfg.nrrd_encoding,
                                  self.node_cfg.smooth_iterations, self.node_cfg.heatmap_vmax_mm)
-            extra = {"sweep_id": self.sweep_id, "reason": reason, "dropped": dict(self.drops.counts)}
+            extra = {"sweep_id": self.sweep_id, "reason": reason, "dropped": dict(self.drops.counts),
+                     "skipped": dict(self.skipped)}
             summary = write_results(self.output_dir(), self.vessel, self.label, opts, extra)
             self.written, self.dirty = summary, False
         dice = summary.get("volume_dice")
@@ -264,6 +281,7 @@ class CompoundingNode(Node):
         self.vessel = Compounder(self.cfg)
         self.label = Compounder(self.cfg) if self.node_cfg.compound_label else None
         self.written, self.dirty = None, False
+        self.skipped.clear()
 
     def cloud(self) -> PointCloud2:
         """The vessel's surface voxels as a PointCloud2 (metres)."""

@@ -14,6 +14,9 @@ from collections import Counter, OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
+from rclpy.node import Node
+from std_msgs.msg import Header
+
 from dopus_common import topics
 from dopus_common.config import param
 from dopus_common.ros import (
@@ -27,9 +30,6 @@ from dopus_common.ros import (
     stamp_key,
 )
 from dopus_msgs.msg import DopplerTrack, DopplerTracks, DuplexFrame, QualityStatus, SegmentationResult
-from rclpy.node import Node
-from std_msgs.msg import Header
-
 from dopus_perception.quality import QualityResult, assess_quality
 from dopus_perception.tracking import DopplerTracker, TrackerConfig, TrackView, find_doppler_centres
 

@@ -19,11 +19,12 @@ from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image
-from std_msgs.msg import Header
+from std_msgs.msg import Bool, Header
 
 from dopus_common import topics
 from dopus_common.ros import (
     QOS_CLOCK,
+    QOS_EVENTS,
     QOS_FRAMES,
     QOS_STREAM,
     Diagnostics,
@@ -52,6 +53,7 @@ class FrameGrabber(Node):
         self.create_subscription(PoseStamped, topics.PROBE_POSE, self.on_pose, QOS_STREAM, callback_group=inputs)
         self.create_subscription(WrenchStamped, topics.CONTACT_WRENCH, self.on_wrench, QOS_STREAM,
                                  callback_group=inputs)
+        self.create_subscription(Bool, topics.FAULT_DOPPLER_DROPOUT, self.on_dropout, QOS_EVENTS, callback_group=inputs)
         self.published = 0
         self.closing = False
         self.sim_time = self.cfg.start_time_s
@@ -77,6 +79,11 @@ class FrameGrabber(Node):
             self.core.set_pose(stamp_to_sec(msg.header.stamp), position, rotation)
         except ValueError as err:
             self.drops.drop("pose", str(err))
+
+    def on_dropout(self, msg: Bool) -> None:
+        if msg.data != self.core.doppler_dropout:
+            self.get_logger().warning(f"fault injection: Doppler signal {'removed' if msg.data else 'restored'}")
+        self.core.doppler_dropout = bool(msg.data)
 
     def on_wrench(self, msg: WrenchStamped) -> None:
         f = msg.wrench.force

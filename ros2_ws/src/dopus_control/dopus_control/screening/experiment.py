@@ -1,0 +1,142 @@
+"""`./dopus experiment reid`: the paper's Tables IV and V on virtual volunteers, with the Fig. 8 figure.
+
+Each run screens the same volunteer along the same initial trajectory twice, with and without
+re-identification; runs differ by a seeded start offset along the artery (a few mm), so the probe
+meets the cardiac cycle and the vessel's inclination at a different phase each time.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from dopus_control.screening.graph import ScreenOptions, screen  # noqa: E402
+
+TABLE5_FIELDS = (
+    ("total_time_s", "total time [s]"),
+    ("compounding_time_s", "compounding [s]"),
+    ("reid_occurrences", "occurrences"),
+    ("reid_steps_mean", "steps"),
+    ("reid_success_rate", "success rate"),
+    ("sweep_distance_mm", "sweep [mm]"),
+)
+
+
+def run_dir(out: Path, volunteer: int, run: int, reid: bool) -> Path:
+    return out / f"volunteer_{volunteer}" / f"run_{run:02d}" / ("reid" if reid else "no_reid")
+
+
+def start_offset_mm(volunteer: int, run: int, spread_mm: float = 4.0) -> float:
+    """The seeded start offset of one run (the same with and without re-identification)."""
+    return float(np.random.default_rng([volunteer, run]).uniform(-spread_mm, spread_mm))
+
+
+def run_all(base: ScreenOptions, volunteers: list[int], runs: int, out: Path) -> list[dict[str, Any]]:
+    """Every screening of the experiment; a run whose report.json exists is not run again."""
+    reports = []
+    for volunteer in volunteers:
+        for run in range(runs):
+            for reid in (True, False):
+                target = run_dir(out, volunteer, run, reid)
+                if (target / "report.json").exists():
+                    report = json.loads((target / "report.json").read_text())
+                else:
+                    print(f"[experiment] volunteer {volunteer} run {run + 1}/{runs} reid={'on' if reid else 'off'}",
+                          flush=True)
+                    opt = replace(base, volunteer=volunteer, reid=reid, out=target,
+                                  start_along_mm=base.start_along_mm + start_offset_mm(volunteer, run))
+                    _, report = screen(opt)
+                if report is not None:
+                    reports.append(dict(report, run=run))
+    return reports
+
+
+def _mean_sd(values: list[float | None]) -> tuple[float | None, float | None]:
+    vals = [v for v in values if v is not None]
+    if not vals:
+        return None, None
+    return float(np.mean(vals)), float(np.std(vals))
+
+
+def _fmt(pair: tuple[float | None, float | None], digits: int = 2) -> str:
+    mean, sd = pair
+    return "n/a" if mean is None else f"{mean:.{digits}f} ({sd:.{digits}f})"
+
+
+def _frames(reports: list[dict[str, Any]], key: str) -> list[float]:
+    return [f[key] for r in reports for f in r["per_frame"]]
+
+
+def tables(reports: list[dict[str, Any]], volunteers: list[int]) -> dict[str, Any]:
+    """Table IV (Dice/IoU with vs without re-identification) and Table V (loop figures), per volunteer."""
+    table4, table5 = [], []
+    for v in volunteers:
+        for reid in (False, True):
+            group = [r for r in reports if r["volunteer"] == v and r["reid_enabled"] == reid]
+            table4.append({
+                "volunteer": v, "reid": reid, "runs": len(group),
+                "dice": _mean_sd(_frames(group, "dice")), "iou": _mean_sd(_frames(group, "iou")),
+            })
+        with_reid = [r for r in reports if r["volunteer"] == v and r["reid_enabled"]]
+        row = {"volunteer": v, "runs": len(with_reid)}
+        for key, _ in TABLE5_FIELDS:
+            row[key] = _mean_sd([r.get(key) for r in with_reid])
+        table5.append(row)
+    return {"table4": table4, "table5": table5}
+
+
+def markdown(result: dict[str, Any], command: str) -> str:
+    lines = [f"Command: `{command}`", "", "## Table IV: segmentation over the sweep, mean (SD) over frames", "",
+             "| volunteer | re-identification | runs | Dice | IoU |", "| --- | --- | --- | --- | --- |"]
+    for row in result["table4"]:
+        lines.append(f"| {row['volunteer']} | {'with' if row['reid'] else 'without'} | {row['runs']} | "
+                     f"{_fmt(row['dice'])} | {_fmt(row['iou'])} |")
+    lines += ["", "## Table V: the quality-aware loop, mean (SD) over runs (with re-identification)", "",
+              "| volunteer | runs | " + " | ".join(name for _, name in TABLE5_FIELDS) + " |",
+              "| --- " * (len(TABLE5_FIELDS) + 2) + "|"]
+    for row in result["table5"]:
+        cells = [_fmt(row[key], 2) for key, _ in TABLE5_FIELDS]
+        lines.append(f"| {row['volunteer']} | {row['runs']} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def figure(reports: list[dict[str, Any]], path: Path) -> None:
+    """Fig. 8-style: Dice per frame of one run with and without re-identification, and both histograms."""
+    fig, (ax_t, ax_h) = plt.subplots(1, 2, figsize=(12, 3.4), gridspec_kw={"width_ratios": [2.2, 1]})
+    for reid, colour in ((False, "tab:red"), (True, "tab:blue")):
+        group = [r for r in reports if r["reid_enabled"] == reid]
+        if not group:
+            continue
+        first = group[0]["per_frame"]
+        if first:
+            t = np.array([f["stamp_s"] for f in first])
+            ax_t.plot(t - t[0], [f["dice"] for f in first], color=colour, lw=1,
+                      label=f"{'with' if reid else 'without'} re-identification")
+            if reid:
+                active = np.array([f["reid_active"] for f in first])
+                ax_t.fill_between(t - t[0], 0, 1, where=active, color="orange", alpha=0.2, step="mid")
+        ax_h.hist(_frames(group, "dice"), bins=10, range=(0, 1), alpha=0.5, color=colour,
+                  label="with" if reid else "without")
+    ax_t.set(xlabel="time in sweep [s]", ylabel="Dice", ylim=(0, 1.02), title="Dice per frame (first run)")
+    ax_t.legend(fontsize=8, loc="lower right")
+    ax_h.set(xlabel="Dice", ylabel="frames", title="Dice histogram, all runs")
+    ax_h.legend(fontsize=8)
+    fig.savefig(path, dpi=90, bbox_inches="tight")
+    plt.close(fig)
+
+
+def write_results(reports: list[dict[str, Any]], volunteers: list[int], out: Path, command: str) -> dict[str, Any]:
+    result = tables(reports, volunteers)
+    result["command"] = command
+    (out / "reid_experiment.json").write_text(json.dumps(result, indent=2))
+    (out / "reid_experiment.md").write_text(markdown(result, command))
+    figure(reports, out / "reid_experiment.png")
+    return result
