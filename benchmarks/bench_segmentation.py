@@ -17,9 +17,12 @@ Frames come from the simulator (dopus_sim) when importable, else from a syntheti
 
 from __future__ import annotations
 
+import os
+
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")  # before torch loads OpenMP: see docs/perception/README.md
+
 import argparse
 import json
-import os
 import statistics
 import sys
 import time

@@ -79,27 +79,36 @@ def load_launch_file(path: Path) -> tuple[list[NodeSpec], bool]:
     return specs, bool(doc.get("use_sim_time", False))
 
 
-def _node_spec(entry: Any, base: Path, path: Path) -> NodeSpec:
-    if not isinstance(entry, dict) or "module" not in entry:
-        raise LaunchError(f"{path}: every node needs a 'module', got {entry!r}")
-    module = str(entry["module"])
+def node_spec(module: str, name: str | None = None, params_file: Path | None = None,
+              **parameters: Any) -> NodeSpec:
+    """A node of ``module`` with its package's ``config/<node>.yaml``, an optional extra file and overrides."""
     if not _module_exists(module):
-        raise LaunchError(f"{path}: module '{module}' not found")
-    name = str(entry.get("name") or _default_name(module))
+        raise LaunchError(f"module '{module}' not found")
     files = []
     default_yaml = _package_dir(module) / "config" / f"{_default_name(module)}.yaml"
     if default_yaml.exists():
         files.append(default_yaml)
+    if params_file is not None:
+        if not params_file.exists():
+            raise LaunchError(f"params file {params_file} not found")
+        files.append(params_file)
+    return NodeSpec(module=module, name=name or _default_name(module), param_files=files, parameters=parameters)
+
+
+def _node_spec(entry: Any, base: Path, path: Path) -> NodeSpec:
+    if not isinstance(entry, dict) or "module" not in entry:
+        raise LaunchError(f"{path}: every node needs a 'module', got {entry!r}")
+    extra = None
     if entry.get("params"):
         extra = Path(entry["params"])
         extra = extra if extra.is_absolute() else base / extra
-        if not extra.exists():
-            raise LaunchError(f"{path}: params file {extra} not found")
-        files.append(extra)
     parameters = entry.get("parameters") or {}
     if not isinstance(parameters, dict):
-        raise LaunchError(f"{path}: 'parameters' of {name} must be a mapping")
-    return NodeSpec(module=module, name=name, param_files=files, parameters=dict(parameters))
+        raise LaunchError(f"{path}: 'parameters' of {entry.get('name') or entry['module']} must be a mapping")
+    try:
+        return node_spec(str(entry["module"]), entry.get("name"), extra, **parameters)
+    except LaunchError as err:
+        raise LaunchError(f"{path}: {err}") from err
 
 
 def _rename_params_file(src: Path, default_name: str, name: str, tmpdir: Path) -> Path:

@@ -130,14 +130,15 @@ class RobotNode(Node):
 
     def _wait_for_perception(self) -> bool:
         """True (after a short sleep) while the simulation is too far ahead of perception; gives up
-        waiting after the watchdog time-out of wall time so that the watchdog can fire."""
+        waiting after ``sync_timeout_s`` of wall time so that the sim-time watchdog can fire. Sim time
+        stands still while it waits, so a slow (not dead) perception never trips the watchdog."""
         lag = self.cfg.sync_perception_s
         if lag <= 0 or self._perception_stamp is None or self.sim.t - self._perception_stamp <= lag:
             self._waiting_since = None
             return False
         now = time.monotonic()
         self._waiting_since = self._waiting_since or now
-        if now - self._waiting_since > self.cfg.watchdog_timeout_s:
+        if now - self._waiting_since > self.cfg.sync_timeout_s:
             return False
         time.sleep(0.001)
         return True
@@ -304,6 +305,9 @@ class RobotNode(Node):
 
 def _f(value: float) -> float:
     return float(value) if math.isfinite(value) else 0.0
+
+
+NODE = RobotNode
 
 
 def main(args: list[str] | None = None) -> int:

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from dopus_common.launch import LaunchError, NodeSpec, ProcessLauncher, _package_dir, run_single_process
+from dopus_common.launch import LaunchError, NodeSpec, ProcessLauncher, node_spec, run_single_process
 
 
 @dataclass
@@ -28,28 +28,21 @@ class ScreenOptions:
     domain_id: int | None = None
 
 
-def _spec(module: str, **parameters: Any) -> NodeSpec:
-    name = module.rsplit(".", 1)[-1]
-    default_yaml = _package_dir(module) / "config" / f"{name}.yaml"
-    files = [default_yaml] if default_yaml.exists() else []
-    return NodeSpec(module=module, name=name, param_files=files, parameters=parameters)
-
-
 def screening_nodes(opt: ScreenOptions) -> list[NodeSpec]:
     """Every node of one closed-loop screening, simulator to recorder."""
     out = Path(opt.out).resolve()
     sync = 0.0 if opt.realtime else opt.sync_perception_s
     return [
-        _spec("dopus_control.nodes.robot", volunteer=opt.volunteer, use_sim_time=False, realtime=opt.realtime,
+        node_spec("dopus_control.nodes.robot", volunteer=opt.volunteer, use_sim_time=False, realtime=opt.realtime,
               sync_perception_s=sync),
-        _spec("dopus_sim.nodes.frame_grabber", volunteer=opt.volunteer, source="robot", publish_clock=False),
-        _spec("dopus_perception.nodes.hsv_split"),
-        _spec("dopus_perception.nodes.segmentation", checkpoint=opt.checkpoint, backend=opt.backend),
-        _spec("dopus_perception.nodes.tracker"),
-        _spec("dopus_control.nodes.reid", enabled=opt.reid),
-        _spec("dopus_mapping.nodes.compounding", output_dir=str(out), pose_source="duplex"),
-        _spec("dopus_mapping.nodes.recorder", path=str(out / "sweep.mcap"), topics=["dopus"]),
-        _spec("dopus_control.nodes.screening", volunteer=opt.volunteer, branch=opt.branch,
+        node_spec("dopus_sim.nodes.frame_grabber", volunteer=opt.volunteer, source="robot", publish_clock=False),
+        node_spec("dopus_perception.nodes.hsv_split"),
+        node_spec("dopus_perception.nodes.segmentation", checkpoint=opt.checkpoint, backend=opt.backend),
+        node_spec("dopus_perception.nodes.tracker"),
+        node_spec("dopus_control.nodes.reid", enabled=opt.reid),
+        node_spec("dopus_mapping.nodes.compounding", output_dir=str(out), pose_source="duplex"),
+        node_spec("dopus_mapping.nodes.recorder", path=str(out / "sweep.mcap"), topics=["dopus"]),
+        node_spec("dopus_control.nodes.screening", volunteer=opt.volunteer, branch=opt.branch,
               start_along_mm=opt.start_along_mm, length_mm=opt.length_mm),
     ]
 
@@ -62,8 +55,9 @@ def run_graph(opt: ScreenOptions, specs: list[NodeSpec]) -> int:
     return ProcessLauncher(specs, use_sim_time=True, domain_id=domain, shutdown_timeout_s=20.0).run()
 
 
-def screen(opt: ScreenOptions) -> tuple[int, dict[str, Any] | None]:
-    """One screening: the graph, then the report from its recording. Returns (exit code, report)."""
+def screen(opt: ScreenOptions, extra_nodes: list[NodeSpec] | None = None) -> tuple[int, dict[str, Any] | None]:
+    """One screening: the graph (plus ``extra_nodes``, e.g. a test's fault injector), then the report
+    from its recording. Returns (exit code, report)."""
     from dopus_control.screening.html import write_report_html
     from dopus_control.screening.report import build_report, write_report_json
 
@@ -71,7 +65,7 @@ def screen(opt: ScreenOptions) -> tuple[int, dict[str, Any] | None]:
     out.mkdir(parents=True, exist_ok=True)
     started = time.monotonic()
     try:
-        code = run_graph(opt, screening_nodes(opt))
+        code = run_graph(opt, screening_nodes(opt) + list(extra_nodes or []))
     except LaunchError as err:
         print(f"[screen] error: {err}")
         return 2, None

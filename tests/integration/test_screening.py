@@ -1,0 +1,76 @@
+"""The whole screening graph in one process on a short sweep, with the shipped weights (issue 8)."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from dopus_common import topics
+from dopus_common.launch import node_spec
+from dopus_control.screening.graph import ScreenOptions, screen
+from dopus_perception.checkpoint import DEFAULT_CHECKPOINT
+
+EXPECTED_TOPICS = {
+    topics.SCREEN, topics.LABEL, topics.DUPLEX, topics.MASK, topics.SEGMENTATION, topics.TRACKS, topics.QUALITY,
+    topics.REID_STATE, topics.JOINT_STATES, topics.PROBE_POSE, topics.CONTACT_WRENCH, topics.SWEEP_STATE,
+    topics.CLOCK,
+}
+
+# decodes with the mcap libraries alone: the project's packages and ROS message modules are not importable
+STANDALONE_READER = """
+import importlib.util, json, sys
+sys.path = [p for p in sys.path if 'ros2_ws' not in p]
+assert importlib.util.find_spec('dopus_msgs') is None
+from mcap_ros2.reader import read_ros2_messages
+seen = {}
+for m in read_ros2_messages(sys.argv[1]):
+    seen[m.channel.topic] = seen.get(m.channel.topic, 0) + 1
+print(json.dumps(seen))
+"""
+
+
+def _short_sweep(tmp_path, name: str) -> ScreenOptions:
+    return ScreenOptions(volunteer=0, out=tmp_path / name, single_process=True, length_mm=20.0,
+                         start_along_mm=300.0, backend="jit_bf16")
+
+
+@pytest.fixture(scope="module")
+def shipped_weights():
+    assert DEFAULT_CHECKPOINT.exists(), f"shipped weights missing: {DEFAULT_CHECKPOINT}"
+    return DEFAULT_CHECKPOINT
+
+
+@pytest.mark.slow
+def test_short_screening_end_to_end(tmp_path, shipped_weights):
+    opt = _short_sweep(tmp_path, "screen")
+    code, report = screen(opt)
+    assert code == 0 and report is not None
+    assert report["sweep_completed"], report["sweep_end_reason"]
+    assert report["masks"] >= 0.95 * report["screens"], (report["masks"], report["screens"])
+    assert report["frames"] >= 15
+    summary = json.loads((opt.out / "compounding.json").read_text())
+    assert summary["voxels"] > 0 and summary["volume_dice"] > 0.2, summary
+    for name in ("vessel.nrrd", "vessel.stl", "report.html", "report.json", "sweep.mcap"):
+        assert (opt.out / name).stat().st_size > 0, name
+
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("AMENT", "PYTHONPATH", "LD_LIBRARY"))}
+    out = subprocess.run([sys.executable, "-c", STANDALONE_READER, str(opt.out / "sweep.mcap")], env=env,
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    seen = json.loads(out.stdout)
+    assert EXPECTED_TOPICS <= set(seen), EXPECTED_TOPICS - set(seen)
+
+
+@pytest.mark.slow
+def test_doppler_dropout_triggers_reidentification_and_the_sweep_finishes(tmp_path, shipped_weights):
+    opt = _short_sweep(tmp_path, "fault")
+    fault = node_spec("tests.integration.fault_injector", dropout_from=0.2, dropout_until=0.5)
+    code, report = screen(opt, extra_nodes=[fault])
+    assert code == 0 and report is not None
+    assert report["reid_occurrences"] >= 1, report
+    assert report["sweep_completed"], report["sweep_end_reason"]
+    assert any(f["reid_active"] for f in report["per_frame"])
