@@ -54,7 +54,8 @@ class Probe(Node):
 @pytest.fixture
 def graph(make_node, executor, spin_until, checkpoint: Path):
     split = make_node(HsvSplitNode, output_width=SIZE, output_height=SIZE)
-    seg = make_node(SegmentationNode, checkpoint=str(checkpoint), device="cpu", backend="eager_fp32")
+    seg = make_node(SegmentationNode, checkpoint=str(checkpoint), device="cpu", backend="eager_fp32",
+                    frame_width=SIZE, frame_height=SIZE)
     probe = make_node(Probe)
     assert spin_until(executor, lambda: probe.screen.get_subscription_count() > 0
                       and split.count_subscribers(topics.DUPLEX) >= 2

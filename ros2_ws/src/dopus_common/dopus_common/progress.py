@@ -22,6 +22,7 @@ class Progress:
         self.start = time.monotonic()
         self.fields: dict[str, object] = {}
         self._last_draw = 0.0
+        self._drawn_count = -1
 
     def update(self, n: int = 1, **fields: object) -> None:
         self.count += n
@@ -39,6 +40,7 @@ class Progress:
         return " ".join(parts)
 
     def draw(self) -> None:
+        self._drawn_count = self.count
         elapsed = time.monotonic() - self.start
         if self.total:
             frac = min(1.0, self.count / self.total)
@@ -53,7 +55,8 @@ class Progress:
         self.stream.flush()
 
     def close(self) -> None:
-        self.draw()
+        if self._drawn_count != self.count:
+            self.draw()
         if self.stream.isatty():
             self.stream.write("\n")
 

@@ -1,5 +1,7 @@
 """``./dopus replay FILE.mcap [--rate R] [--topics ...] [--clock] [--rerun NAME --checkpoint NEW.pt --out DIR]``.
 
+``--backend``, ``--volunteer``, ``--reid/--no-reid`` and ``--ros-domain-id`` only apply to ``--rerun``.
+
 Plain replay publishes the recording into the graph (ROS_DOMAIN_ID of the environment). ``--rerun
 NAME`` hands the parsed arguments to a re-run hook instead, e.g. ``perception``: start the
 perception nodes with another checkpoint, replay the recorded inputs into them, write a new report.
@@ -53,7 +55,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--rerun", default=None, metavar="NAME",
                    help=f"re-run part of the pipeline on the recording ({', '.join(sorted(RERUN_HOOKS))})")
     p.add_argument("--checkpoint", type=Path, default=None, help="model checkpoint for --rerun perception")
-    p.add_argument("--out", type=Path, default=None, help="output directory for --rerun (default: beside FILE)")
+    p.add_argument("--out", type=Path, default=None,
+                   help="output directory for --rerun (default: rerun_<checkpoint name> beside FILE)")
+    p.add_argument("--backend", default=None,
+                   help="segmentation backend for --rerun perception (default: jit_bf16 where the CPU has bf16, "
+                        "else eager_fp32; cuda_fp32 on a GPU; 'auto' may spend minutes in torch.compile)")
+    p.add_argument("--volunteer", type=int, default=None,
+                   help="volunteer for the --rerun report (default: the original report.json beside FILE, else 0)")
+    p.add_argument("--reid", action=argparse.BooleanOptionalAction, default=None,
+                   help="re-identification flag for the --rerun report (default: the original report.json, else on)")
+    p.add_argument("--ros-domain-id", type=int, default=None, help="ROS domain of the --rerun graph (default: random)")
     p.set_defaults(func=cmd_replay)
 
 

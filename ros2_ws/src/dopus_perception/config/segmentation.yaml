@@ -7,3 +7,5 @@ segmentation:
     device: auto  # where the model runs
     backend: auto  # inference backend (auto: fastest that builds)
     num_threads: 0  # torch intra-op CPU threads (0: torch default)
+    frame_width: 320  # width of the duplex frames (the HSV split's output); 0 = the model's input
+    frame_height: 320  # height of the duplex frames; 0 = the model's input

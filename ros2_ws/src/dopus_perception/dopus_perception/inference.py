@@ -14,6 +14,7 @@ channels_last so that compiled graphs see the same strides on every call.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import logging
 from collections.abc import Callable
@@ -152,16 +153,29 @@ class InferenceRunner:
             with torch.no_grad():
                 traced = torch.jit.trace(self._pipeline, (example, *self._zero_state), check_trace=False)
                 return torch.jit.freeze(traced)
-        return torch.compile(self._pipeline, dynamic=False, fullgraph=True, options={"freezing": True})
+        return torch.compile(self._pipeline, dynamic=False, fullgraph=True)
 
     def _warm_up(self, example: torch.Tensor, steps: int = 3) -> None:
-        """Run a few frames so that compilation, tracing and allocator warm-up happen now, not in a sweep."""
+        """Run a few frames so that compilation, tracing and allocator warm-up happen now, not in a sweep.
+
+        Inductor compiles at the first call; freezing (weights as constants: conv + ReLU fused into
+        pre-packed oneDNN kernels) must be on in the global config then — ``torch.compile(options=
+        {"freezing": True})`` does not reach that pass.
+        """
         try:
             state = self.init_state()
-            for _ in range(steps):
-                _, _, state = self.run(example, state)
+            with self._compile_context():
+                for _ in range(steps):
+                    _, _, state = self.run(example, state)
         except Exception as exc:  # compilers fail in many ways (no C++ compiler, unsupported op ...)
             raise BackendError(f"backend {self.spec.name} failed to build: {type(exc).__name__}: {exc}") from exc
+
+    def _compile_context(self) -> contextlib.AbstractContextManager:
+        if self.spec.mode != "inductor":
+            return contextlib.nullcontext()
+        import torch._inductor.config as inductor_config
+
+        return inductor_config.patch(freezing=True)
 
     def init_state(self) -> tuple[torch.Tensor, ...]:
         """The zero state of a new sweep (an empty tuple for non-recurrent models)."""

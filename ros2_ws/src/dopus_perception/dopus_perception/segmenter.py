@@ -14,6 +14,7 @@ import os
 import time
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 import torch
 from torch import nn
@@ -39,11 +40,18 @@ class SegmentationOutput:
         return float(np.count_nonzero(self.mask)) / self.mask.size
 
 
-def _check_image(name: str, image: np.ndarray, size: tuple[int, int]) -> None:
+def _check_image(name: str, image: np.ndarray, shape: tuple[int, int] | None = None) -> None:
     if not isinstance(image, np.ndarray) or image.dtype != np.uint8:
         raise FrameError(f"{name} must be a uint8 numpy array, got {getattr(image, 'dtype', type(image).__name__)}")
-    if image.shape != size:
-        raise FrameError(f"{name} must be {size[1]}x{size[0]} (w x h) single-channel, got shape {image.shape}")
+    if image.ndim != 2 or (shape is not None and image.shape != shape):
+        want = f"{shape[1]}x{shape[0]} (w x h) " if shape else ""
+        raise FrameError(f"{name} must be a {want}single-channel image, got shape {image.shape}")
+
+
+def _resize(image: np.ndarray, size: tuple[int, int], interpolation: int) -> np.ndarray:
+    if image.shape == tuple(size):
+        return image
+    return cv2.resize(image, (size[1], size[0]), interpolation=interpolation)
 
 
 class Segmenter:
@@ -99,9 +107,17 @@ class Segmenter:
         self.frames_since_reset = 0
 
     def step(self, bmode: np.ndarray, doppler: np.ndarray, sweep_id: int | None = None) -> SegmentationOutput:
-        """Segment one frame (uint8 (H, W) each, at ``input_size``); a new ``sweep_id`` resets first."""
-        _check_image("bmode", bmode, self.input_size)
-        _check_image("doppler", doppler, self.input_size)
+        """Segment one frame (uint8 (H, W) each); a new ``sweep_id`` resets first.
+
+        Frames of another size than the model's ``input_size`` are resized to it (area), and the
+        probability map is resized back (bilinear) before the 0.5 threshold, so the mask always has
+        the frame's size (as evaluation scores it).
+        """
+        _check_image("bmode", bmode)
+        _check_image("doppler", doppler, bmode.shape)
+        frame_shape = bmode.shape
+        bmode = _resize(bmode, self.input_size, cv2.INTER_AREA)
+        doppler = _resize(doppler, self.input_size, cv2.INTER_AREA)
         if sweep_id is not None and sweep_id != self._sweep_id:
             if self.frames_since_reset:
                 self.reset()
@@ -109,6 +125,9 @@ class Segmenter:
         start = time.perf_counter()
         prob, mask, self._state = self.runner.run(self.runner.to_tensor(bmode, doppler), self._state)
         prob_np, mask_np = prob[0].cpu().numpy(), mask[0].cpu().numpy()
+        if frame_shape != self.input_size:
+            prob_np = _resize(prob_np, frame_shape, cv2.INTER_LINEAR)
+            mask_np = np.where(prob_np > 0.5, 255, 0).astype(np.uint8)
         elapsed = (time.perf_counter() - start) * 1e3
         self.frames_since_reset += 1
         return SegmentationOutput(mask=mask_np, prob=prob_np, inference_ms=elapsed)

@@ -1,10 +1,19 @@
-"""The screening graph: which nodes `./dopus screen` starts and with which parameters."""
+"""The screening graph: which nodes `./dopus screen` starts and with which parameters.
+
+The perception and mapping parts (:func:`perception_nodes`, :func:`mapping_nodes`), the launcher
+(:func:`run_graph` until a node ends the graph, :func:`started_graph` around other work) and the
+report writing (:func:`write_screening_report`) are shared with the perception re-run
+(``dopus_control.screening.rerun``).
+"""
 
 from __future__ import annotations
 
 import json
 import random
+import tempfile
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -28,6 +37,28 @@ class ScreenOptions:
     domain_id: int | None = None
 
 
+def perception_nodes(checkpoint: str, backend: str, frame_size: tuple[int, int] | None = None) -> list[NodeSpec]:
+    """HSV split, segmentation and tracker; ``frame_size`` (H, W) of the duplex frames, default the configs'."""
+    split, seg = {}, {}
+    if frame_size is not None:
+        h, w = (int(v) for v in frame_size)
+        split, seg = {"output_height": h, "output_width": w}, {"frame_height": h, "frame_width": w}
+    return [
+        node_spec("dopus_perception.nodes.hsv_split", **split),
+        node_spec("dopus_perception.nodes.segmentation", checkpoint=checkpoint, backend=backend, **seg),
+        node_spec("dopus_perception.nodes.tracker"),
+    ]
+
+
+def mapping_nodes(out: Path) -> list[NodeSpec]:
+    """Compounding (volumes, mesh, compounding.json into ``out``) and the recorder (``out/sweep.mcap``)."""
+    out = Path(out).resolve()
+    return [
+        node_spec("dopus_mapping.nodes.compounding", output_dir=str(out), pose_source="duplex"),
+        node_spec("dopus_mapping.nodes.recorder", path=str(out / "sweep.mcap"), topics=["dopus"]),
+    ]
+
+
 def screening_nodes(opt: ScreenOptions) -> list[NodeSpec]:
     """Every node of one closed-loop screening, simulator to recorder."""
     out = Path(opt.out).resolve()
@@ -36,31 +67,71 @@ def screening_nodes(opt: ScreenOptions) -> list[NodeSpec]:
         node_spec("dopus_control.nodes.robot", volunteer=opt.volunteer, use_sim_time=False, realtime=opt.realtime,
               sync_perception_s=sync),
         node_spec("dopus_sim.nodes.frame_grabber", volunteer=opt.volunteer, source="robot", publish_clock=False),
-        node_spec("dopus_perception.nodes.hsv_split"),
-        node_spec("dopus_perception.nodes.segmentation", checkpoint=opt.checkpoint, backend=opt.backend),
-        node_spec("dopus_perception.nodes.tracker"),
+        *perception_nodes(opt.checkpoint, opt.backend),
         node_spec("dopus_control.nodes.reid", enabled=opt.reid),
-        node_spec("dopus_mapping.nodes.compounding", output_dir=str(out), pose_source="duplex"),
-        node_spec("dopus_mapping.nodes.recorder", path=str(out / "sweep.mcap"), topics=["dopus"]),
+        *mapping_nodes(out),
         node_spec("dopus_control.nodes.screening", volunteer=opt.volunteer, branch=opt.branch,
               start_along_mm=opt.start_along_mm, length_mm=opt.length_mm),
     ]
 
 
+def graph_domain(domain_id: int | None) -> int:
+    """The ROS domain of a graph: ``domain_id``, else a random one, so two graphs never hear each other."""
+    return domain_id if domain_id is not None else random.randint(100, 230)
+
+
+def _launcher(specs: list[NodeSpec], domain_id: int, use_sim_time: bool = True) -> ProcessLauncher:
+    return ProcessLauncher(specs, use_sim_time=use_sim_time, domain_id=domain_id, shutdown_timeout_s=20.0)
+
+
 def run_graph(opt: ScreenOptions, specs: list[NodeSpec]) -> int:
     """Run the graph until the screening node ends it; returns the launcher's exit code."""
-    domain = opt.domain_id if opt.domain_id is not None else random.randint(100, 230)
+    domain = graph_domain(opt.domain_id)
     if opt.single_process:
         return run_single_process(specs, use_sim_time=True, domain_id=domain)
-    return ProcessLauncher(specs, use_sim_time=True, domain_id=domain, shutdown_timeout_s=20.0).run()
+    return _launcher(specs, domain).run()
+
+
+@contextmanager
+def started_graph(specs: list[NodeSpec], domain_id: int, use_sim_time: bool = True) -> Iterator[ProcessLauncher]:
+    """The nodes as child processes on ``domain_id`` while the block runs, then stopped.
+
+    Stopping sends SIGINT to every node (the recorder finishes its file, compounding writes what it
+    has) and kills those still running after the launcher's shutdown timeout.
+    """
+    launcher = _launcher(specs, domain_id, use_sim_time)
+    with tempfile.TemporaryDirectory(prefix="dopus-launch-") as tmp:
+        try:
+            launcher.start(Path(tmp))
+            yield launcher
+        finally:
+            launcher.stop_all()
+
+
+def exited_nodes(launcher: ProcessLauncher) -> list[str]:
+    """Names of the launcher's nodes that are no longer running."""
+    return [name for name, proc in launcher.children.items() if proc.poll() is not None]
+
+
+def write_screening_report(out: Path, volunteer: int, reid: bool, wall_time_s: float | None,
+                           extra: dict[str, Any] | None = None) -> dict[str, Any]:
+    """report.json and report.html in ``out`` from ``out/sweep.mcap`` (and compounding.json); returns the report."""
+    from dopus_control.screening.html import write_report_html
+    from dopus_control.screening.report import build_report, write_report_json
+
+    recording = Path(out) / "sweep.mcap"
+    summary_path = Path(out) / "compounding.json"
+    compounding = json.loads(summary_path.read_text()) if summary_path.exists() else None
+    report, rec = build_report(recording, volunteer, reid, wall_time_s, compounding)
+    report.update(extra or {})
+    write_report_json(report, out)
+    write_report_html(report, rec, recording, out)
+    return report
 
 
 def screen(opt: ScreenOptions, extra_nodes: list[NodeSpec] | None = None) -> tuple[int, dict[str, Any] | None]:
     """One screening: the graph (plus ``extra_nodes``, e.g. a test's fault injector), then the report
     from its recording. Returns (exit code, report)."""
-    from dopus_control.screening.html import write_report_html
-    from dopus_control.screening.report import build_report, write_report_json
-
     out = Path(opt.out)
     out.mkdir(parents=True, exist_ok=True)
     started = time.monotonic()
@@ -74,9 +145,4 @@ def screen(opt: ScreenOptions, extra_nodes: list[NodeSpec] | None = None) -> tup
     if not recording.exists():
         print(f"[screen] error: no recording was written ({recording}); see the node output above")
         return code or 1, None
-    summary_path = out / "compounding.json"
-    compounding = json.loads(summary_path.read_text()) if summary_path.exists() else None
-    report, rec = build_report(recording, opt.volunteer, opt.reid, wall, compounding)
-    write_report_json(report, out)
-    write_report_html(report, rec, recording, out)
-    return code, report
+    return code, write_screening_report(out, opt.volunteer, opt.reid, wall)

@@ -54,6 +54,9 @@ class SegmentationNodeConfig:
     device: str = param("auto", "where the model runs", choices=["auto", "cpu", "cuda"])
     backend: str = param("auto", "inference backend (auto: fastest that builds)", choices=["auto", *BACKENDS])
     num_threads: int = param(0, "torch intra-op CPU threads (0: torch default)", lo=0, hi=256)
+    frame_width: int = param(320, "width of the duplex frames (the HSV split's output); 0 = the model's input",
+                             lo=0, hi=4096)
+    frame_height: int = param(320, "height of the duplex frames; 0 = the model's input", lo=0, hi=4096)
 
 
 class FrameMailbox:
@@ -135,11 +138,17 @@ class SegmentationNode(Node):
             if item is not None:
                 self.process(*item)
 
+    @property
+    def frame_shape(self) -> tuple[int, int]:
+        """(H, W) the duplex frames must have; the segmenter resizes them to the model's input."""
+        if self.cfg.frame_width and self.cfg.frame_height:
+            return self.cfg.frame_height, self.cfg.frame_width
+        return tuple(self.segmenter.input_size)
+
     def process(self, msg: DuplexFrame, received: float) -> None:
-        size = self.segmenter.input_size
         try:
-            bmode = image_to_array(msg.bmode, ("mono8",), size)
-            doppler = image_to_array(msg.doppler, ("mono8",), size)
+            bmode = image_to_array(msg.bmode, ("mono8",), self.frame_shape)
+            doppler = image_to_array(msg.doppler, ("mono8",), self.frame_shape)
         except ImageError as err:
             self.inputs.drop("duplex", str(err))
             return
