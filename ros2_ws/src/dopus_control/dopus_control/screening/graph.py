@@ -29,7 +29,7 @@ class ScreenOptions:
     realtime: bool = False
     single_process: bool = False
     checkpoint: str = ""
-    backend: str = "auto"
+    backend: str = "jit_bf16"
     branch: str = "radial"
     start_along_mm: float = 350.0
     length_mm: float = 100.0
