@@ -13,9 +13,9 @@ ROOT = Path(os.environ.get("DOPUS_ROOT", Path(__file__).resolve().parents[4]))
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    test = subparsers.add_parser("test", help="lint (ruff) and run the whole test suite (pytest)")
-    test.add_argument("pytest_args", nargs=argparse.REMAINDER, help="extra pytest arguments")
-    test.set_defaults(func=cmd_test)
+    test = subparsers.add_parser("test", help="lint (ruff) and run the whole test suite (pytest); "
+                                 "further arguments go to pytest")
+    test.set_defaults(func=cmd_test, passthrough=True)
 
     launch = subparsers.add_parser("launch", help="start the nodes a launch YAML names")
     launch.add_argument("config", type=Path, help="launch YAML (see launch/*.yaml)")
@@ -34,7 +34,7 @@ def cmd_test(args: argparse.Namespace) -> int:
     if lint.returncode != 0:
         print("[dopus] ruff found problems (above); fix them or run `./dopus exec -- ruff check --fix .`")
         return lint.returncode
-    extra = [a for a in args.pytest_args if a != "--"]
+    extra = [a for a in args.extra if a != "--"]
     return subprocess.run([sys.executable, "-m", "pytest", *extra], cwd=ROOT).returncode
 
 

@@ -29,7 +29,7 @@ class ScreenOptions:
     realtime: bool = False
     single_process: bool = False
     checkpoint: str = ""
-    backend: str = "jit_bf16"
+    backend: str = ""  # "" = default_backend()
     branch: str = "radial"
     start_along_mm: float = 350.0
     length_mm: float = 100.0
@@ -37,15 +37,28 @@ class ScreenOptions:
     domain_id: int | None = None
 
 
+def default_backend() -> str:
+    """The fastest inference backend that starts in seconds here (no torch.compile)."""
+    import torch
+
+    from dopus_perception.inference import CUDA_DEFAULT, bf16_supported
+
+    if torch.cuda.is_available():
+        return CUDA_DEFAULT
+    return "jit_bf16" if bf16_supported() else "eager_fp32"
+
+
 def perception_nodes(checkpoint: str, backend: str, frame_size: tuple[int, int] | None = None) -> list[NodeSpec]:
-    """HSV split, segmentation and tracker; ``frame_size`` (H, W) of the duplex frames, default the configs'."""
+    """HSV split, segmentation and tracker; ``frame_size`` (H, W) of the duplex frames, default the configs';
+    ``backend`` "" = :func:`default_backend`."""
     split, seg = {}, {}
     if frame_size is not None:
         h, w = (int(v) for v in frame_size)
         split, seg = {"output_height": h, "output_width": w}, {"frame_height": h, "frame_width": w}
     return [
         node_spec("dopus_perception.nodes.hsv_split", **split),
-        node_spec("dopus_perception.nodes.segmentation", checkpoint=checkpoint, backend=backend, **seg),
+        node_spec("dopus_perception.nodes.segmentation", checkpoint=checkpoint, backend=backend or default_backend(),
+                  **seg),
         node_spec("dopus_perception.nodes.tracker"),
     ]
 

@@ -39,6 +39,7 @@ from mcap.reader import make_reader
 from dopus_common import topics
 from dopus_common.launch import NodeSpec, ProcessLauncher
 from dopus_control.screening.graph import (
+    default_backend,
     exited_nodes,
     graph_domain,
     mapping_nodes,
@@ -84,17 +85,6 @@ class RerunOptions:
 
 
 # --- options ----------------------------------------------------------------------------------------
-def default_backend() -> str:
-    """The fastest inference backend that starts in seconds here (no torch.compile)."""
-    import torch
-
-    from dopus_perception.inference import CUDA_DEFAULT, bf16_supported
-
-    if torch.cuda.is_available():
-        return CUDA_DEFAULT
-    return "jit_bf16" if bf16_supported() else "eager_fp32"
-
-
 def original_report(source: Path) -> dict[str, Any]:
     """The report.json written beside the recording by the screening that made it ({} when none)."""
     path = Path(source).parent / "report.json"

@@ -1,0 +1,63 @@
+"""End-to-end screening benchmark: runs `./dopus screen` and prints its latencies and real-time factor.
+
+What is measured (from the run's report.json):
+- segmentation latency (model forward per frame) and pipeline latency (screen published -> quality
+  decision received, both stamped by the recorder's receive clock), median and p99;
+- the real-time factor: simulated sweep time / wall time of the whole graph run (start-up included).
+
+    ./dopus exec -- python benchmarks/bench_screen.py [--length-mm 100] [--volunteer 0] [--single-process]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def run_screen(out: Path, args: argparse.Namespace) -> tuple[dict, float]:
+    cmd = [str(ROOT / "dopus"), "screen", "--volunteer", str(args.volunteer), "--out", str(out),
+           "--length-mm", str(args.length_mm)]
+    if args.single_process:
+        cmd.append("--single-process")
+    if args.no_reid:
+        cmd.append("--no-reid")
+    started = time.monotonic()
+    result = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    wall = time.monotonic() - started
+    if not (out / "report.json").exists():
+        sys.exit(f"screen failed (exit {result.returncode}):\n{result.stdout[-3000:]}\n{result.stderr[-2000:]}")
+    return json.loads((out / "report.json").read_text()), wall
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--volunteer", type=int, default=0)
+    parser.add_argument("--length-mm", type=float, default=100.0)
+    parser.add_argument("--single-process", action="store_true")
+    parser.add_argument("--no-reid", action="store_true")
+    parser.add_argument("--out", type=Path, default=None, help="keep the run here (default: a temp dir)")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory(prefix="dopus-bench-screen-") as tmp:
+        out = args.out or Path(tmp) / "screen"
+        report, wall = run_screen(out, args)
+    seg, pipe = report["segmentation_latency_ms"], report["pipeline_latency_ms"]
+    sim = report["total_time_s"] or 0.0
+    mode = "single process" if args.single_process else "one process per node"
+    print(f"./dopus screen, volunteer {args.volunteer}, {args.length_mm:.0f} mm, {mode}")
+    print(f"  frames {report['frames']}, dropped {report['frames_dropped']}, Dice {report['dice_mean']:.3f}")
+    print(f"  segmentation latency  p50 {seg['p50']:7.1f} ms   p99 {seg['p99']:7.1f} ms")
+    print(f"  pipeline latency      p50 {pipe['p50']:7.1f} ms   p99 {pipe['p99']:7.1f} ms  (screen -> quality)")
+    print(f"  sweep {sim:.1f} s simulated; graph wall {report['wall_time_s']:.1f} s (command {wall:.1f} s): "
+          f"real-time factor {sim / report['wall_time_s']:.2f}x incl. start-up")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
