@@ -122,9 +122,7 @@ class InferenceRunner:
         self.input_size = tuple(input_size)
         self.model_name = getattr(model, "model_name", type(model).__name__)
         self.recurrent = bool(model.recurrent)
-        weights_dtype = torch.float32 if self.spec.autocast else self.spec.dtype
-        model = fold_batchnorm(copy.deepcopy(model).float().eval())
-        model = model.to(self.device, weights_dtype, memory_format=CL)
+        model = self._prepare(model)
         self._pipeline = Pipeline(model, torch.float32 if self.spec.autocast else self.spec.dtype).eval()
         example = torch.zeros(1, 2, *self.input_size, dtype=torch.uint8, device=self.device)
         state = model.init_state(example.float()) if self.recurrent else None
@@ -138,6 +136,12 @@ class InferenceRunner:
     @property
     def name(self) -> str:
         return self.spec.name
+
+    def _prepare(self, model: nn.Module) -> nn.Module:
+        """A private copy: BN folded in fp32, then cast to the backend's weight dtype, channels_last."""
+        weights_dtype = torch.float32 if self.spec.autocast else self.spec.dtype
+        model = fold_batchnorm(copy.deepcopy(model).float().eval())
+        return model.to(self.device, weights_dtype, memory_format=CL)
 
     def _check_supported(self) -> None:
         if self.spec.device == "cuda" and not torch.cuda.is_available():

@@ -60,11 +60,11 @@ def cmd_sheet(args: argparse.Namespace) -> int:
 
 
 def cmd_dataset(args: argparse.Namespace) -> int:
-    """Generate the training set (one HDF5 per volunteer)."""
+    """Generate the training set: record each sweep as MCAP, convert into one HDF5 per volunteer."""
     from dopus_sim.dataset import DatasetSpec, generate
 
     spec = DatasetSpec(volunteers=list(args.volunteers), seed=args.seed, frames=args.frames)
-    for path in generate(args.out, spec):
+    for path in generate(args.out, spec, keep_mcap=args.keep_mcap):
         print(path)
     return 0
 
@@ -94,9 +94,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     s.add_argument("--out", required=True, help="output PNG file")
     s.set_defaults(func=cmd_sheet)
 
-    d = subparsers.add_parser("dataset", help="generate the training set (HDF5 per volunteer)")
+    d = subparsers.add_parser("dataset", help="generate the training set (MCAP per sweep -> HDF5 per volunteer)")
     d.add_argument("--out", required=True, help="output directory")
     d.add_argument("--volunteers", type=int, nargs="+", default=list(range(7)), help="volunteer ids")
     d.add_argument("--seed", type=int, default=0)
     d.add_argument("--frames", type=int, default=None, help="frames per sweep (default 400-500 at random)")
+    d.add_argument("--keep-mcap", action=argparse.BooleanOptionalAction, default=True,
+                   help="keep each sweep's MCAP recording (<out>/mcap/, ~0.35 MB per frame) after conversion")
     d.set_defaults(func=cmd_dataset)
