@@ -262,7 +262,8 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
 
 
 def load_model(args: argparse.Namespace, frames: list[Frame]) -> tuple[nn.Module, str]:
-    path = args.checkpoint or (DEFAULT_CHECKPOINT if DEFAULT_CHECKPOINT.exists() else None)
+    default = DEFAULT_CHECKPOINT if DEFAULT_CHECKPOINT.exists() and not args.fit_steps else None
+    path = args.checkpoint or default
     if path is not None:
         model, info = load_checkpoint(path)
         return model, f"checkpoint {path} ({info.model_name})"

@@ -170,3 +170,13 @@ def test_inductor_backend_compiles_once_and_agrees(seg: Segmenter, monkeypatch: 
             fast.reset()
         ref, out = seg.step(*frame(20 + i)), fast.step(*frame(20 + i))
         np.testing.assert_allclose(out.prob, ref.prob, atol=0.03)
+
+
+def test_frames_of_another_size_are_resized_and_the_mask_keeps_their_size(seg: Segmenter) -> None:
+    rng = np.random.default_rng(5)
+    big = (2 * SIZE[0], 2 * SIZE[1])
+    bmode, doppler = (rng.integers(0, 256, big, dtype=np.uint8) for _ in range(2))
+    seg.reset()
+    out = seg.step(bmode, doppler)
+    assert out.mask.shape == out.prob.shape == big
+    np.testing.assert_array_equal(out.mask, np.where(out.prob > 0.5, 255, 0))

@@ -40,15 +40,16 @@ def start_offset_mm(volunteer: int, run: int, spread_mm: float = 4.0) -> float:
 
 
 def run_all(base: ScreenOptions, volunteers: list[int], runs: int, out: Path) -> list[dict[str, Any]]:
-    """Every screening of the experiment; a run whose report.json exists is not run again."""
+    """Every screening of the experiment; a completed run (its report.json says so) is not run again,
+    a run a safety stop ended early is run again once."""
     reports = []
     for volunteer in volunteers:
         for run in range(runs):
             for reid in (True, False):
                 target = run_dir(out, volunteer, run, reid)
-                if (target / "report.json").exists():
-                    report = json.loads((target / "report.json").read_text())
-                else:
+                path = target / "report.json"
+                report = json.loads(path.read_text()) if path.exists() else None
+                if report is None or not report.get("sweep_completed"):
                     print(f"[experiment] volunteer {volunteer} run {run + 1}/{runs} reid={'on' if reid else 'off'}",
                           flush=True)
                     opt = replace(base, volunteer=volunteer, reid=reid, out=target,
@@ -76,16 +77,20 @@ def _frames(reports: list[dict[str, Any]], key: str) -> list[float]:
 
 
 def tables(reports: list[dict[str, Any]], volunteers: list[int]) -> dict[str, Any]:
-    """Table IV (Dice/IoU with vs without re-identification) and Table V (loop figures), per volunteer."""
+    """Table IV (Dice/IoU with vs without re-identification) and Table V (loop figures), per volunteer.
+
+    Only completed sweeps are scored; ``incomplete`` counts the runs that a safety stop ended early.
+    """
     table4, table5 = [], []
     for v in volunteers:
         for reid in (False, True):
-            group = [r for r in reports if r["volunteer"] == v and r["reid_enabled"] == reid]
+            runs = [r for r in reports if r["volunteer"] == v and r["reid_enabled"] == reid]
+            group = [r for r in runs if r.get("sweep_completed")]
             table4.append({
-                "volunteer": v, "reid": reid, "runs": len(group),
+                "volunteer": v, "reid": reid, "runs": len(group), "incomplete": len(runs) - len(group),
                 "dice": _mean_sd(_frames(group, "dice")), "iou": _mean_sd(_frames(group, "iou")),
             })
-        with_reid = [r for r in reports if r["volunteer"] == v and r["reid_enabled"]]
+        with_reid = [r for r in reports if r["volunteer"] == v and r["reid_enabled"] and r.get("sweep_completed")]
         row = {"volunteer": v, "runs": len(with_reid)}
         for key, _ in TABLE5_FIELDS:
             row[key] = _mean_sd([r.get(key) for r in with_reid])
@@ -95,10 +100,10 @@ def tables(reports: list[dict[str, Any]], volunteers: list[int]) -> dict[str, An
 
 def markdown(result: dict[str, Any], command: str) -> str:
     lines = [f"Command: `{command}`", "", "## Table IV: segmentation over the sweep, mean (SD) over frames", "",
-             "| volunteer | re-identification | runs | Dice | IoU |", "| --- | --- | --- | --- | --- |"]
+             "| volunteer | re-identification | runs (incomplete) | Dice | IoU |", "| --- | --- | --- | --- | --- |"]
     for row in result["table4"]:
-        lines.append(f"| {row['volunteer']} | {'with' if row['reid'] else 'without'} | {row['runs']} | "
-                     f"{_fmt(row['dice'])} | {_fmt(row['iou'])} |")
+        lines.append(f"| {row['volunteer']} | {'with' if row['reid'] else 'without'} | {row['runs']} "
+                     f"({row['incomplete']}) | {_fmt(row['dice'])} | {_fmt(row['iou'])} |")
     lines += ["", "## Table V: the quality-aware loop, mean (SD) over runs (with re-identification)", "",
               "| volunteer | runs | " + " | ".join(name for _, name in TABLE5_FIELDS) + " |",
               "| --- " * (len(TABLE5_FIELDS) + 2) + "|"]

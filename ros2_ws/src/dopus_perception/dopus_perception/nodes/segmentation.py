@@ -135,8 +135,14 @@ class SegmentationNode(Node):
     def _work(self) -> None:
         while not self._mailbox.closed:
             item = self._mailbox.take()
-            if item is not None:
+            if item is None:
+                continue
+            try:
                 self.process(*item)
+            except Exception:
+                if self.context.ok() and not self._mailbox.closed:
+                    raise
+                return  # the graph is shutting down under a frame in flight
 
     @property
     def frame_shape(self) -> tuple[int, int]:
