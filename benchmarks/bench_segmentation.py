@@ -86,6 +86,13 @@ def simulator_screens(n: int) -> list[np.ndarray] | None:
     return [f.screen for f in sweep_frames(volunteer, plan)]
 
 
+def resize_frame(frame: Frame, size: int) -> Frame:
+    """Both images at ``size`` x ``size`` (area interpolation, as the segmenter resizes)."""
+    if frame[0].shape == (size, size):
+        return frame
+    return tuple(cv2.resize(im, (size, size), interpolation=cv2.INTER_AREA) for im in frame)
+
+
 def to_input(frames: list[Frame]) -> list[torch.Tensor]:
     return [torch.from_numpy(np.stack([b, d]))[None].float() / 127.5 - 1 for b, d in frames]
 
@@ -313,9 +320,9 @@ def main() -> int:
     args = parse_args()
     torch.set_num_threads(args.threads)
     torch.set_flush_denormal(True)
-    screens = None if args.synthetic or args.size != 320 else simulator_screens(args.frames)
+    screens = None if args.synthetic else simulator_screens(args.frames)
     source = "simulator (dopus_sim)" if screens else "synthetic"
-    frames = [split_screen(s) for s in screens] if screens else [
+    frames = [resize_frame(split_screen(s), args.size) for s in screens] if screens else [
         (b, d) for b, d, _ in synthetic_sequence(args.frames, args.size, seed=1)]
     model, weights = load_model(args, frames)
     names = args.backends or [n for n in CPU_BACKENDS if bf16_supported() or "bf16" not in n]
