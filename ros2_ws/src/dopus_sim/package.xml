@@ -14,6 +14,8 @@
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>dopus_common</exec_depend>
+  <exec_depend>dopus_msgs</exec_depend>
+  <exec_depend>dopus_mapping</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 
