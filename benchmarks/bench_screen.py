@@ -5,7 +5,7 @@ What is measured (from the run's report.json):
   decision received, both stamped by the recorder's receive clock), median and p99;
 - the real-time factor: simulated sweep time / wall time of the whole graph run (start-up included).
 
-    ./dopus exec -- python benchmarks/bench_screen.py [--length-mm 100] [--volunteer 0] [--single-process]
+    python3 benchmarks/bench_screen.py [--length-mm 100] [--volunteer 0] [--single-process]   (standard library only)
 """
 
 from __future__ import annotations
@@ -51,6 +51,8 @@ def main() -> int:
     sim = report["total_time_s"] or 0.0
     mode = "single process" if args.single_process else "one process per node"
     print(f"./dopus screen, volunteer {args.volunteer}, {args.length_mm:.0f} mm, {mode}")
+    if not report["sweep_completed"]:
+        sys.exit(f"the sweep did not complete: {report['sweep_end_reason']}")
     print(f"  frames {report['frames']}, dropped {report['frames_dropped']}, Dice {report['dice_mean']:.3f}")
     print(f"  segmentation latency  p50 {seg['p50']:7.1f} ms   p99 {seg['p99']:7.1f} ms")
     print(f"  pipeline latency      p50 {pipe['p50']:7.1f} ms   p99 {pipe['p99']:7.1f} ms  (screen -> quality)")

@@ -228,7 +228,11 @@ class RobotNode(Node):
         self.get_logger().warning(f"emergency stop {'ENGAGED' if msg.data else 'released'}")
 
     def _on_quality(self, msg: QualityStatus) -> None:
-        self._perception_stamp = stamp_to_sec(msg.header.stamp)
+        # only a decision on a segmented frame moves the sync reference: "no mask" decisions are for
+        # frames the segmenter never saw (e.g. before it subscribed), and syncing on them stalls the
+        # world before its first frame reaches the segmenter
+        if msg.reason_code != QualityStatus.REASON_NO_MASK:
+            self._perception_stamp = stamp_to_sec(msg.header.stamp)
         self._beat("perception")
 
     def _beat(self, channel: str) -> None:
