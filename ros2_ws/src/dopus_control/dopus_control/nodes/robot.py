@@ -146,7 +146,10 @@ class RobotNode(Node):
     def _pace(self, t: float) -> None:
         wall = time.monotonic() - self._wall0
         self._rtf = (t - self._sim0) / wall if wall > 0 else 0.0
-        if self.cfg.realtime and t - self._sim0 > wall:
+        # synced to perception, the world runs at real time until the first decision on a segmented
+        # frame: free-running then starves a one-process graph of the GIL while the model loads
+        waiting_for_perception = self.cfg.sync_perception_s > 0 and self._perception_stamp is None
+        if (self.cfg.realtime or waiting_for_perception) and t - self._sim0 > wall:
             time.sleep(t - self._sim0 - wall)
 
     def _publish(self, st: RobotState) -> None:
