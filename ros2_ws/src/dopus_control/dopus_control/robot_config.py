@@ -94,8 +94,7 @@ class RobotConfig:
     step_chunk_s: float = param(0.01, "node: simulated time advanced between two /clock messages (s)", lo=0.001, hi=0.1)
     start_on_launch: bool = param(False, "node: start the configured sweep right away")
     sync_perception_s: float = param(0.0, "node: never run more than this (sim s) ahead of the newest quality "
-                                     "decision on a segmented frame, once one arrived (0 = free-running)",
-                                     lo=0.0, hi=60.0)
+                                     "decision's frame stamp, once one arrived (0 = free-running)", lo=0.0, hi=60.0)
     sync_timeout_s: float = param(30.0, "node: wall seconds the synced simulation waits for perception before it "
                                   "steps on (and the sim-time watchdog may then hold the robot)", lo=0.1, hi=600.0)
 

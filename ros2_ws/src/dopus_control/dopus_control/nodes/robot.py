@@ -146,10 +146,7 @@ class RobotNode(Node):
     def _pace(self, t: float) -> None:
         wall = time.monotonic() - self._wall0
         self._rtf = (t - self._sim0) / wall if wall > 0 else 0.0
-        # synced to perception, the world runs at real time until the first decision on a segmented
-        # frame: free-running then starves a one-process graph of the GIL while the model loads
-        waiting_for_perception = self.cfg.sync_perception_s > 0 and self._perception_stamp is None
-        if (self.cfg.realtime or waiting_for_perception) and t - self._sim0 > wall:
+        if self.cfg.realtime and t - self._sim0 > wall:
             time.sleep(t - self._sim0 - wall)
 
     def _publish(self, st: RobotState) -> None:
@@ -231,11 +228,7 @@ class RobotNode(Node):
         self.get_logger().warning(f"emergency stop {'ENGAGED' if msg.data else 'released'}")
 
     def _on_quality(self, msg: QualityStatus) -> None:
-        # only a decision on a segmented frame moves the sync reference: "no mask" decisions are for
-        # frames the segmenter never saw (e.g. before it subscribed), and syncing on them stalls the
-        # world before its first frame reaches the segmenter
-        if msg.reason_code != QualityStatus.REASON_NO_MASK:
-            self._perception_stamp = stamp_to_sec(msg.header.stamp)
+        self._perception_stamp = stamp_to_sec(msg.header.stamp)
         self._beat("perception")
 
     def _beat(self, channel: str) -> None:
