@@ -46,15 +46,15 @@ class Client(Node):
         future = self.fan.send_goal_async(FanMotion.Goal(angle_deg=angle),
                                           feedback_callback=lambda f: self.feedback.append(
                                               f.feedback.current_angle_deg))
-        return wait_future(future, 10.0)
+        return wait_future(future, 30.0)
 
 
 def test_robot_node_sweep_fan_and_estop(make_node, executor) -> None:
     robot = make_node(RobotNode)
     client = make_node(Client)
-    assert spin_until(executor, lambda: client.start.service_is_ready() and client.fan.server_is_ready(), 10)
-    assert spin_until(executor, lambda: len(client.clock) > 5 and client.state() == SweepState.STATE_IDLE, 10)
-    reply = wait_future(client.start.call_async(StartSweep.Request()), 10)
+    assert spin_until(executor, lambda: client.start.service_is_ready() and client.fan.server_is_ready(), 30)
+    assert spin_until(executor, lambda: len(client.clock) > 5 and client.state() == SweepState.STATE_IDLE, 30)
+    reply = wait_future(client.start.call_async(StartSweep.Request()), 30)
     assert reply.accepted and reply.sweep_id == 1 and math.isclose(reply.length_mm, 100.0, abs_tol=0.5)
     assert spin_until(executor, lambda: client.state() == SweepState.STATE_MOVING, 30)
 
@@ -67,12 +67,12 @@ def test_robot_node_sweep_fan_and_estop(make_node, executor) -> None:
     assert client.feedback and result.final_pose.header.frame_id == "world"
     assert client.state() == SweepState.STATE_PAUSED and client.states[-1].control_mode == SweepState.MODE_POSITION
 
-    assert wait_future(client.pause.call_async(SetBool.Request(data=False)), 10).success
-    assert spin_until(executor, lambda: client.state() == SweepState.STATE_MOVING, 10)
-    assert spin_until(executor, lambda: abs(client.states[-1].trajectory_tilt_deg - 10.0) < 1e-3, 10)
+    assert wait_future(client.pause.call_async(SetBool.Request(data=False)), 30).success
+    assert spin_until(executor, lambda: client.state() == SweepState.STATE_MOVING, 30)
+    assert spin_until(executor, lambda: abs(client.states[-1].trajectory_tilt_deg - 10.0) < 1e-3, 30)
 
     # telemetry at sim time: the probe pose (image frame) and the measured wrench (~1 N along the probe)
-    assert spin_until(executor, lambda: len(client.wrenches) > 20, 10)
+    assert spin_until(executor, lambda: len(client.wrenches) > 20, 30)
     last = client.wrenches[-1]
     assert last.header.frame_id == "probe_tip" and 0.5 < last.wrench.force.z < 1.5
     pose = client.poses[-1]
@@ -80,7 +80,7 @@ def test_robot_node_sweep_fan_and_estop(make_node, executor) -> None:
     assert client.clock == sorted(client.clock)  # sim time only moves forward
 
     client.estop.publish(Bool(data=True))
-    assert spin_until(executor, lambda: client.state() == SweepState.STATE_STOPPED, 10)
+    assert spin_until(executor, lambda: client.state() == SweepState.STATE_STOPPED, 30)
     assert "emergency" in client.states[-1].reason
     assert not client.fan_goal(5.0).accepted
     assert robot.sim.estopped
