@@ -8,7 +8,7 @@ from geometry_msgs.msg import PoseStamped, WrenchStamped
 from rclpy.action import ActionClient
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
-from std_msgs.msg import Bool
+from std_msgs.msg import Bool, Header
 from std_srvs.srv import SetBool
 
 from dopus_common import topics
@@ -84,3 +84,26 @@ def test_robot_node_sweep_fan_and_estop(make_node, executor) -> None:
     assert "emergency" in client.states[-1].reason
     assert not client.fan_goal(5.0).accepted
     assert robot.sim.estopped
+
+
+def test_synced_robot_waits_for_perception_but_never_dead_locks(make_node, executor) -> None:
+    """With sync on, one quality decision at t = 0 holds the sim near it: sim time creeps on at
+    ``sync_min_rtf`` of real time (not free-running, not stalled), and a fresh decision frees it."""
+    import time
+
+    from dopus_common.ros import QOS_FRAMES, sec_to_stamp
+    from dopus_msgs.msg import QualityStatus
+
+    robot = make_node(RobotNode, sync_perception_s=0.1, sync_min_rtf=0.5)
+    client = make_node(Client)
+    quality = client.create_publisher(QualityStatus, topics.QUALITY, QOS_FRAMES)
+    assert spin_until(executor, lambda: len(client.clock) > 5, 30)
+    quality.publish(QualityStatus(header=Header(stamp=sec_to_stamp(0.0))))
+    assert spin_until(executor, lambda: robot._perception_stamp == 0.0, 30)
+    t0, wall0 = client.clock[-1], time.monotonic()
+    time.sleep(2.0)
+    crept, wall = client.clock[-1] - t0, time.monotonic() - wall0
+    assert 0.1 < crept <= 0.5 * wall + 0.2, (crept, wall)  # creeping: neither stalled nor free-running
+    t1 = client.clock[-1]
+    quality.publish(QualityStatus(header=Header(stamp=sec_to_stamp(t1 + 5.0))))
+    assert spin_until(executor, lambda: client.clock[-1] > t1 + 1.0, 30)  # caught up: runs on

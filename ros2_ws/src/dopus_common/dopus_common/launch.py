@@ -227,8 +227,10 @@ def run_single_process(specs: list[NodeSpec], use_sim_time: bool, domain_id: int
         nodes = []
         try:
             executor = MultiThreadedExecutor()
-            for spec in specs:
-                node_cls = importlib.import_module(spec.module).NODE
+            # every import first: a node that starts a thread (the robot) must not compete for the GIL
+            # with the imports of the others (torch)
+            node_classes = [importlib.import_module(spec.module).NODE for spec in specs]
+            for spec, node_cls in zip(specs, node_classes, strict=True):
                 node = node_cls(cli_args=ros_args(spec, use_sim_time, Path(tmp)))
                 nodes.append(node)
                 executor.add_node(node)

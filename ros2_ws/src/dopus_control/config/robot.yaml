@@ -57,5 +57,5 @@ robot:
     publish_rate_hz: 100.0  # node: telemetry rate (Hz of simulated time)
     step_chunk_s: 0.01  # node: simulated time advanced between two /clock messages (s)
     start_on_launch: false  # node: start the configured sweep right away
-    sync_perception_s: 0.0  # node: never run more than this (sim s) ahead of the newest quality decision's frame stamp, once one arrived (0 = free-running)
-    sync_timeout_s: 30.0  # node: wall seconds the synced simulation waits for perception before it steps on (and the sim-time watchdog may then hold the robot)
+    sync_perception_s: 0.0  # node: never run more than this (sim s) ahead of the newest quality decision's frame stamp (0 = free-running)
+    sync_min_rtf: 0.1  # node: while it waits for perception the synced simulation still advances at this fraction of real time (a perception waiting for a new frame cannot dead-lock the loop; the sim-time watchdog still sees a dead one)

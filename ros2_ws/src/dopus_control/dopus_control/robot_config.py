@@ -94,9 +94,10 @@ class RobotConfig:
     step_chunk_s: float = param(0.01, "node: simulated time advanced between two /clock messages (s)", lo=0.001, hi=0.1)
     start_on_launch: bool = param(False, "node: start the configured sweep right away")
     sync_perception_s: float = param(0.0, "node: never run more than this (sim s) ahead of the newest quality "
-                                     "decision's frame stamp, once one arrived (0 = free-running)", lo=0.0, hi=60.0)
-    sync_timeout_s: float = param(30.0, "node: wall seconds the synced simulation waits for perception before it "
-                                  "steps on (and the sim-time watchdog may then hold the robot)", lo=0.1, hi=600.0)
+                                     "decision's frame stamp (0 = free-running)", lo=0.0, hi=60.0)
+    sync_min_rtf: float = param(0.1, "node: while it waits for perception the synced simulation still advances at "
+                                "this fraction of real time (a perception waiting for a new frame cannot dead-lock "
+                                "the loop; the sim-time watchdog still sees a dead one)", lo=0.01, hi=1.0)
 
 
 YAML_PATH = Path(__file__).resolve().parents[1] / "config" / "robot.yaml"

@@ -16,9 +16,9 @@ the /robot/fan_motion action (FanMotion; goals beyond ``fan_max_angle_deg`` or n
 rejected with a logged reason; feedback on every chunk; cancel stops where it is).
 Listens: /robot/estop (Bool), /robot/command_heartbeat (Header) and /perception/quality (its
 arrival is the perception heartbeat) for the watchdog. With ``sync_perception_s`` > 0 the stepping
-thread never runs more than that far ahead of the newest quality decision's frame stamp (lock-step
-with a slower perception chain; after ``watchdog_timeout_s`` of wall time without one it steps on,
-so the watchdog can hold the robot).
+thread runs no more than that far ahead of the newest quality decision's frame stamp (lock-step
+with a slower perception chain); while it waits, sim time creeps on at ``sync_min_rtf`` of real time,
+so the loop cannot dead-lock and the watchdog still holds the robot when perception stops.
 
 The action's execute callback is a coroutine that awaits a future the stepping thread completes
 through a guard condition, so no executor thread blocks while a fan motion runs.
@@ -84,6 +84,7 @@ class RobotNode(Node):
         self._last: RobotState = self.sim.state()
         self._perception_stamp: float | None = None
         self._waiting_since: float | None = None
+        self._waiting_sim_t = 0.0
         self._make_interfaces()
         if self.cfg.start_on_launch:
             self._log_reply(self.sim.start_sweep())
@@ -129,18 +130,25 @@ class RobotNode(Node):
             self._pace(state.t)
 
     def _wait_for_perception(self) -> bool:
-        """True (after a short sleep) while the simulation is too far ahead of perception; gives up
-        waiting after ``sync_timeout_s`` of wall time so that the sim-time watchdog can fire. Sim time
-        stands still while it waits, so a slow (not dead) perception never trips the watchdog."""
+        """True (after a short sleep) while the simulation is too far ahead of perception (or no
+        decision arrived yet: a free-running thread would starve a one-process graph of the GIL).
+
+        While it waits, sim time still creeps on at ``sync_min_rtf`` of real time: a perception
+        that needs one more frame to decide (a segmenter that subscribed late, a tracker waiting
+        for its queue to fill) gets that frame, so the loop never dead-locks, and a perception that
+        really stopped trips the sim-time watchdog after a few wall seconds. A slow but working
+        perception answers long before that, so the loop still sees every frame."""
         lag = self.cfg.sync_perception_s
-        if lag <= 0 or self._perception_stamp is None or self.sim.t - self._perception_stamp <= lag:
+        reference = -math.inf if self._perception_stamp is None else self._perception_stamp
+        if lag <= 0 or self.sim.t - reference <= lag:
             self._waiting_since = None
             return False
         now = time.monotonic()
-        self._waiting_since = self._waiting_since or now
-        if now - self._waiting_since > self.cfg.sync_timeout_s:
+        if self._waiting_since is None:
+            self._waiting_since, self._waiting_sim_t = now, self.sim.t
+        if self.sim.t - self._waiting_sim_t < (now - self._waiting_since) * self.cfg.sync_min_rtf:
             return False
-        time.sleep(0.001)
+        time.sleep(0.002)
         return True
 
     def _pace(self, t: float) -> None:

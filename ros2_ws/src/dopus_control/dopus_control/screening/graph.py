@@ -33,7 +33,7 @@ class ScreenOptions:
     branch: str = "radial"
     start_along_mm: float = 350.0
     length_mm: float = 100.0
-    sync_perception_s: float = 0.2
+    sync_perception_s: float = 0.1
     domain_id: int | None = None
 
 
