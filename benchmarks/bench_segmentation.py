@@ -209,8 +209,27 @@ def hsv_split_ms(reps: int = 50) -> float:
     return statistics.median(ts)
 
 
-def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps: float = 10.0) -> dict:
-    """Screen published -> mask received, through the HSV split and segmentation nodes in one process (DDS)."""
+def warm_up_until_a_mask(pub, image, got: dict[int, float], deadline: float) -> None:
+    """Publish one screen every 0.5 s (negative stamps) until a mask comes back: backends build lazily."""
+    from dopus_common.ros import sec_to_stamp
+
+    k = 0
+    while not got and time.monotonic() < deadline:
+        k += 1
+        image.header.stamp = sec_to_stamp(1000.0 + k)
+        pub.publish(image)
+        time.sleep(0.5)
+    time.sleep(1.0)
+    got.clear()
+
+
+def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps: float = 10.0,
+                  processes: bool = True, checkpoint: str | None = None) -> dict:
+    """Screen published -> mask received, through the HSV split and segmentation nodes over DDS.
+
+    ``processes``: each node in its own process, as ``./dopus screen`` runs them (the probe that
+    publishes screens and receives masks is this process); otherwise all in this one process.
+    ``checkpoint``: the file the segmentation node loads (default: ``model`` saved to a temp file)."""
     import tempfile
     import threading
     from pathlib import Path
@@ -223,6 +242,7 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
     from std_msgs.msg import Header
 
     from dopus_common import topics
+    from dopus_common.launch import ProcessLauncher, node_spec
     from dopus_common.ros import QOS_FRAMES, array_to_image, sec_to_stamp, stamp_key
     from dopus_perception.checkpoint import save_checkpoint
     from dopus_perception.nodes.hsv_split import HsvSplitNode
@@ -230,14 +250,21 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
 
     sent: dict[int, float] = {}
     got: dict[int, float] = {}
+    domain = 100 + os.getpid() % 100
     with tempfile.TemporaryDirectory() as tmp:
-        path = save_checkpoint(Path(tmp) / "bench.pt", model)
+        path = checkpoint or save_checkpoint(Path(tmp) / "bench.pt", model)
         context = rclpy.Context()
-        rclpy.init(context=context, domain_id=100 + os.getpid() % 100)
-        params = [Parameter("checkpoint", value=str(path)), Parameter("backend", value=backend)]
-        nodes = [HsvSplitNode(context=context), SegmentationNode(context=context, parameter_overrides=params),
-                 Node("bench_probe", context=context)]
-        probe = nodes[-1]
+        rclpy.init(context=context, domain_id=domain)
+        probe = Node("bench_probe", context=context)
+        nodes, launcher = [probe], None
+        if processes:
+            specs = [node_spec("dopus_perception.nodes.hsv_split"),
+                     node_spec("dopus_perception.nodes.segmentation", checkpoint=str(path), backend=backend)]
+            launcher = ProcessLauncher(specs, use_sim_time=False, domain_id=domain)
+            launcher.start(Path(tmp))
+        else:
+            params = [Parameter("checkpoint", value=str(path)), Parameter("backend", value=backend)]
+            nodes += [HsvSplitNode(context=context), SegmentationNode(context=context, parameter_overrides=params)]
         pub = probe.create_publisher(Image, topics.SCREEN, QOS_FRAMES)
         probe.create_subscription(Image, topics.MASK, lambda m: got.setdefault(stamp_key(m.header.stamp),
                                                                                time.perf_counter()), QOS_FRAMES)
@@ -245,11 +272,12 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
         for node in nodes:
             executor.add_node(node)
         threading.Thread(target=executor.spin, daemon=True).start()
-        deadline = time.monotonic() + 10
+        deadline = time.monotonic() + 120
         while time.monotonic() < deadline and not (pub.get_subscription_count() and probe.count_publishers(topics.MASK)
-                                                   and nodes[0].count_subscribers(topics.DUPLEX)):
+                                                   and probe.count_subscribers(topics.DUPLEX)):
             time.sleep(0.05)
         images = [array_to_image(s, "bgr8") for s in screens]
+        warm_up_until_a_mask(pub, images[0], got, deadline)
         start = time.perf_counter()
         for i, img in enumerate(images):
             img.header = Header(stamp=sec_to_stamp(i / fps), frame_id="image")
@@ -257,7 +285,9 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
             sent[stamp_key(img.header.stamp)] = time.perf_counter()
             pub.publish(img)
         time.sleep(1.0)
-        dropped = nodes[1].frames_dropped
+        dropped = None if processes else nodes[2].frames_dropped
+        if launcher is not None:
+            launcher.stop_all()
         executor.shutdown()
         for node in nodes:
             node.destroy_node()
@@ -265,7 +295,7 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
     lat = sorted((got[k] - t) * 1e3 for k, t in sent.items() if k in got)
     return {"median_ms": statistics.median(lat) if lat else float("nan"),
             "p99_ms": lat[min(len(lat) - 1, int(0.99 * len(lat)))] if lat else float("nan"),
-            "frames": len(sent), "masks": len(lat), "dropped": dropped}
+            "frames": len(sent), "masks": len(lat), "dropped": dropped, "processes": processes}
 
 
 def load_model(args: argparse.Namespace, frames: list[Frame]) -> tuple[nn.Module, str]:
@@ -311,6 +341,8 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--graph", type=int, default=0, metavar="N",
                    help="also time N simulator screens at 10 fps through the HSV split + segmentation nodes")
     p.add_argument("--graph-backend", default="auto")
+    p.add_argument("--graph-checkpoint", default=None,
+                   help="checkpoint of the graph run (default: --checkpoint, else the shipped weights)")
     p.add_argument("--save-fit", default=None, help="save the --fit-steps weights as a checkpoint here")
     p.add_argument("--json", default=None, help="also write the results to this file")
     return p.parse_args()
@@ -346,11 +378,16 @@ def main() -> int:
         if graph_screens is None:
             print("graph: needs dopus_sim for screens; skipped")
         else:
-            g = graph_latency(model, args.graph_backend, graph_screens)
-            results["graph"] = g
-            print(f"graph (screen published -> mask received, backend {args.graph_backend}): median "
-                  f"{g['median_ms']:.1f} ms, p99 {g['p99_ms']:.1f} ms, {g['masks']}/{g['frames']} masks, "
-                  f"{g['dropped']} frames dropped by the segmenter")
+            checkpoint = args.graph_checkpoint or args.checkpoint or (
+                str(DEFAULT_CHECKPOINT) if DEFAULT_CHECKPOINT.exists() and not args.fit_steps else None)
+            for processes in (True, False):
+                g = graph_latency(model, args.graph_backend, graph_screens, processes=processes,
+                                  checkpoint=checkpoint)
+                results["graph_processes" if processes else "graph_one_process"] = g
+                how = "a process per node" if processes else "one process"
+                print(f"graph, {how} (screen published -> mask received, backend {args.graph_backend}, "
+                      f"checkpoint {checkpoint or 'the weights above'}): median {g['median_ms']:.1f} ms, "
+                      f"p99 {g['p99_ms']:.1f} ms, {g['masks']}/{g['frames']} masks", flush=True)
     if args.json:
         with open(args.json, "w") as fh:
             json.dump({"args": vars(args), "weights": weights, "frames": source, "results": results}, fh, indent=1)

@@ -218,9 +218,9 @@ class ProcessLauncher:
 def run_single_process(specs: list[NodeSpec], use_sim_time: bool, domain_id: int | None) -> int:
     """All nodes in this process on one MultiThreadedExecutor."""
     import rclpy
-    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+    from rclpy.executors import MultiThreadedExecutor
 
-    import dopus_common.ros  # noqa: F401  (preloads dopus_msgs typesupport)
+    from dopus_common.ros import spin_until_shutdown  # (also preloads the dopus_msgs typesupport)
 
     with tempfile.TemporaryDirectory(prefix="dopus-launch-") as tmp:
         rclpy.init(domain_id=domain_id)
@@ -235,9 +235,8 @@ def run_single_process(specs: list[NodeSpec], use_sim_time: bool, domain_id: int
                 nodes.append(node)
                 executor.add_node(node)
                 print(f"[launch] started {spec.name} in-process", flush=True)
-            executor.spin()
-        except (KeyboardInterrupt, ExternalShutdownException):
-            print("[launch] shutdown requested; stopping all nodes", flush=True)
+            spin_until_shutdown(executor)
+            print("[launch] graph shut down; stopping all nodes", flush=True)
         finally:
             for node in nodes:
                 node.destroy_node()

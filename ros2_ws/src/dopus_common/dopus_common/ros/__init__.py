@@ -32,9 +32,11 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Pose
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.context import Context
+from rclpy.executors import Executor, ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.utilities import get_default_context
 from sensor_msgs.msg import Image
 from std_msgs.msg import Header
 
@@ -258,6 +260,20 @@ class Diagnostics:
 
 
 # --- running --------------------------------------------------------------------------------------
+def spin_until_shutdown(executor: Executor, context: Context | None = None) -> None:
+    """Spin until the context ends: Ctrl-C, SIGTERM, or a node shutting the graph down.
+
+    When the context is shut down from another thread the executor may fail to build its next wait
+    set ("context is not valid"): that is the shutdown, not an error; anything else is re-raised."""
+    try:
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except Exception:
+        if (context or get_default_context()).ok():
+            raise
+
+
 def run_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
     """Entry point body for a node process.
 
@@ -270,9 +286,7 @@ def run_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
         node = factory()
         executor = MultiThreadedExecutor()
         executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        spin_until_shutdown(executor)
     except ConfigError as err:
         print(f"[{getattr(factory, '__name__', 'node')}] configuration error: {err}", file=sys.stderr)
         return 2

@@ -15,9 +15,11 @@ from typing import Any
 
 import cv2
 import numpy as np
+import torch
 from mcap_ros2.reader import read_ros2_messages
 
 from dopus_common import topics
+from dopus_perception.training.metrics import frame_scores, histogram
 
 REPORT_TOPICS = (
     topics.SCREEN, topics.LABEL, topics.SEGMENTATION, topics.QUALITY, topics.REID_STATE, topics.SWEEP_STATE,
@@ -33,6 +35,7 @@ class Frame:
     mask: np.ndarray | None = None
     label: np.ndarray | None = None
     inference_ms: float | None = None
+    mask_log_ns: int | None = None
     quality_good: bool | None = None
     quality_log_ns: int | None = None
     reid_active: bool = False
@@ -73,7 +76,7 @@ def read_recording(path: Path, keep_screens: int = 0) -> Recording:
             rec.frame(msg.header.stamp).label = _image(msg).copy()
         elif topic == topics.SEGMENTATION:
             frame = rec.frame(msg.header.stamp)
-            frame.mask = _image(msg.mask).copy()
+            frame.mask, frame.mask_log_ns = _image(msg.mask).copy(), log_ns
             frame.inference_ms = float(msg.inference_ms)
             rec.frames_dropped = max(rec.frames_dropped, int(msg.frames_dropped))
         elif topic == topics.QUALITY:
@@ -104,22 +107,23 @@ def _mark_reid(rec: Recording) -> None:
 
 
 def dice_iou(mask: np.ndarray, label: np.ndarray) -> tuple[float, float]:
-    """Dice and IoU of the vessel class; both empty counts as a perfect 1.0."""
+    """Dice and IoU of the vessel class on the mask's grid, as training scores them (both empty: 1.0)."""
     if label.shape != mask.shape:
         label = cv2.resize(label, (mask.shape[1], mask.shape[0]), interpolation=cv2.INTER_NEAREST)
-    pred, truth = mask > 0, label > 0
-    inter = np.logical_and(pred, truth).sum()
-    total = pred.sum() + truth.sum()
-    union = np.logical_or(pred, truth).sum()
-    if total == 0:
-        return 1.0, 1.0
-    return float(2 * inter / total), float(inter / union)
+    dice, iou = frame_scores(torch.from_numpy(mask > 0)[None], torch.from_numpy(label > 0)[None])
+    return float(dice[0]), float(iou[0])
 
 
 def _percentiles(values: list[float]) -> dict[str, float | None]:
     if not values:
         return {"p50": None, "p99": None}
     return {"p50": float(np.percentile(values, 50)), "p99": float(np.percentile(values, 99))}
+
+
+def _latencies_ms(frames: list[Frame], field_name: str) -> list[float]:
+    """Recorder receive time of ``field_name`` minus that of the screen with the same stamp (ms)."""
+    return [(getattr(f, field_name) - f.screen_log_ns) / 1e6 for f in frames
+            if getattr(f, field_name) is not None and f.screen_log_ns is not None]
 
 
 def _stamp_ns(msg) -> int:
@@ -175,10 +179,7 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
     iou = np.array([s[1] for s in scores]) if scores else np.zeros(0)
     start, end = sweep_window(rec)
     in_sweep = [f for key, f in rec.frames.items() if start <= key <= end]
-    pipeline = [
-        (f.quality_log_ns - f.screen_log_ns) / 1e6 for f in in_sweep
-        if f.quality_log_ns is not None and f.screen_log_ns is not None
-    ]
+    pipeline = _latencies_ms(in_sweep, "quality_log_ns")
     screens = sum(1 for f in in_sweep if f.screen_log_ns is not None)
     masks = sum(1 for f in in_sweep if f.mask is not None)
     compounding = compounding or {}
@@ -193,8 +194,8 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
         "dice_sd": float(dice.std()) if dice.size else None,
         "iou_mean": float(iou.mean()) if iou.size else None,
         "iou_sd": float(iou.std()) if iou.size else None,
-        "dice_histogram": np.histogram(dice, bins=10, range=(0.0, 1.0))[0].tolist(),
-        "iou_histogram": np.histogram(iou, bins=10, range=(0.0, 1.0))[0].tolist(),
+        "dice_histogram": histogram(dice),
+        "iou_histogram": histogram(iou),
         **_reid_summary(rec),
         **_sweep_summary(rec),
         "wall_time_s": wall_time_s,
@@ -204,6 +205,7 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
         "surface_distance_max_mm": surface.get("max_mm"),
         "segmentation_latency_ms": _percentiles([f.inference_ms for f in frames if f.inference_ms is not None]),
         "pipeline_latency_ms": _percentiles(pipeline),
+        "mask_latency_ms": _percentiles(_latencies_ms(in_sweep, "mask_log_ns")),
         "frames_dropped": int(max(rec.frames_dropped, screens - masks)),
         "per_frame": [
             {"stamp_s": f.stamp_ns * 1e-9, "dice": d, "iou": i, "reid_active": f.reid_active,

@@ -8,6 +8,7 @@ interrupted fold resumes from its ``last.pt``, so rerunning the same command fin
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import sys
@@ -89,22 +90,32 @@ def run_loocv(
     missing = [k for k in folds if k not in files]
     if missing:
         raise DataError(f"no file for held-out volunteer(s) {missing} in {data} (have {sorted(files)})")
-    todo = [(m, k) for m in models for k in folds if fold_result(out, m, k, preset.name) is None]
+    # fold-major: an interrupted run leaves whole columns (every model on the same volunteers)
+    todo = [(m, k) for k in folds for m in models if fold_result(out, m, k, preset.name) is None]
     jobs = max(1, min(jobs, len(todo) or 1))
     threads = threads or max(1, available_cores() // jobs)
     args = [(m, k, preset.to_dict(), str(data), str(out), threads, device, command, jobs > 1) for m, k in todo]
+    write_table = functools.partial(_write_table, out, models, folds, preset.name, command)
     with Progress(len(todo), f"loocv {preset.name}") as bar:
         if jobs == 1:
             for a in args:
                 r = run_fold(*a)
                 bar.update(1, last=f"{r['model']}/{r['fold']}", dice=r["dice"])
+                write_table()
         else:
             with ProcessPoolExecutor(jobs, mp_context=get_context("spawn")) as pool:
                 futures = [pool.submit(run_fold, *a) for a in args]
                 for fut in as_completed(futures):
                     r = fut.result()
                     bar.update(1, last=f"{r['model']}/{r['fold']}", dice=r["dice"])
-    table = build_table(out, models, folds, preset.name)
+                    write_table()
+    return write_table()
+
+
+def _write_table(out: Path, models: Sequence[str], folds: Sequence[int], preset: str,
+                 command: str) -> dict[str, Any]:
+    """``table3.json`` and ``table3.md`` of the folds finished so far (rewritten after every fold)."""
+    table = build_table(out, models, folds, preset)
     table["command"] = command
     (out / "table3.json").write_text(json.dumps(table, indent=2))
     (out / "table3.md").write_text(table_markdown(table))
