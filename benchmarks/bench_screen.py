@@ -1,9 +1,10 @@
 """End-to-end screening benchmark: runs `./dopus screen` and prints its latencies and real-time factor.
 
 What is measured (from the run's report.json):
-- segmentation latency (model forward per frame), screen -> mask and pipeline latency (screen
-  published -> quality decision received), the last two stamped by the recorder's receive clock,
-  median and p99;
+- segmentation latency (model forward per frame) and pipeline latency (screen -> quality decision,
+  both as received by the recorder: the 4.3 MB screen reaches the recorder's process later than the
+  HSV split beside the frame grabber, so this under-states the loop's latency by up to ~35 ms; the
+  clean screen -> mask figure is ``bench_segmentation.py --graph``), median and p99;
 - the real-time factor: simulated sweep time / wall time of the whole graph run (start-up included).
 
     python3 benchmarks/bench_screen.py [--length-mm 100] [--volunteer 0] [--single-process]   (standard library only)
@@ -48,7 +49,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="dopus-bench-screen-") as tmp:
         out = args.out or Path(tmp) / "screen"
         report, wall = run_screen(out, args)
-    seg, pipe, mask = (report[k] for k in ("segmentation_latency_ms", "pipeline_latency_ms", "mask_latency_ms"))
+    seg, pipe = report["segmentation_latency_ms"], report["pipeline_latency_ms"]
     sim = report["total_time_s"] or 0.0
     mode = "single process" if args.single_process else "one process per node"
     print(f"./dopus screen, volunteer {args.volunteer}, {args.length_mm:.0f} mm, {mode}")
@@ -56,7 +57,6 @@ def main() -> int:
         sys.exit(f"the sweep did not complete: {report['sweep_end_reason']}")
     print(f"  frames {report['frames']}, dropped {report['frames_dropped']}, Dice {report['dice_mean']:.3f}")
     print(f"  segmentation latency  p50 {seg['p50']:7.1f} ms   p99 {seg['p99']:7.1f} ms")
-    print(f"  screen -> mask        p50 {mask['p50']:7.1f} ms   p99 {mask['p99']:7.1f} ms")
     print(f"  pipeline latency      p50 {pipe['p50']:7.1f} ms   p99 {pipe['p99']:7.1f} ms  (screen -> quality)")
     print(f"  sweep {sim:.1f} s simulated; graph wall {report['wall_time_s']:.1f} s (command {wall:.1f} s): "
           f"real-time factor {sim / report['wall_time_s']:.2f}x incl. start-up")

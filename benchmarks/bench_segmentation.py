@@ -223,12 +223,20 @@ def warm_up_until_a_mask(pub, image, got: dict[int, float], deadline: float) -> 
     got.clear()
 
 
+GRAPH_LAYOUTS = {
+    "grouped": "HSV split in the screen's process, segmentation in its own (as ./dopus screen)",
+    "processes": "a process per node",
+    "one_process": "everything in one process",
+}
+
+
 def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps: float = 10.0,
-                  processes: bool = True, checkpoint: str | None = None) -> dict:
+                  layout: str = "grouped", checkpoint: str | None = None) -> dict:
     """Screen published -> mask received, through the HSV split and segmentation nodes over DDS.
 
-    ``processes``: each node in its own process, as ``./dopus screen`` runs them (the probe that
-    publishes screens and receives masks is this process); otherwise all in this one process.
+    This process publishes the screens and receives the masks; ``layout`` (GRAPH_LAYOUTS) places the
+    HSV split and segmentation nodes: ``grouped`` runs the HSV split here, beside the screen source, as
+    ``./dopus screen`` groups it with the frame grabber, and the segmentation in a process of its own.
     ``checkpoint``: the file the segmentation node loads (default: ``model`` saved to a temp file)."""
     import tempfile
     import threading
@@ -256,15 +264,18 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
         context = rclpy.Context()
         rclpy.init(context=context, domain_id=domain)
         probe = Node("bench_probe", context=context)
-        nodes, launcher = [probe], None
-        if processes:
-            specs = [node_spec("dopus_perception.nodes.hsv_split"),
-                     node_spec("dopus_perception.nodes.segmentation", checkpoint=str(path), backend=backend)]
-            launcher = ProcessLauncher(specs, use_sim_time=False, domain_id=domain)
-            launcher.start(Path(tmp))
+        nodes, children = [probe], []
+        if layout != "processes":
+            nodes.append(HsvSplitNode(context=context))
         else:
+            children.append(node_spec("dopus_perception.nodes.hsv_split"))
+        if layout == "one_process":
             params = [Parameter("checkpoint", value=str(path)), Parameter("backend", value=backend)]
-            nodes += [HsvSplitNode(context=context), SegmentationNode(context=context, parameter_overrides=params)]
+            nodes.append(SegmentationNode(context=context, parameter_overrides=params))
+        else:
+            children.append(node_spec("dopus_perception.nodes.segmentation", checkpoint=str(path), backend=backend))
+        launcher = ProcessLauncher(children, use_sim_time=False, domain_id=domain)
+        launcher.start(Path(tmp))
         pub = probe.create_publisher(Image, topics.SCREEN, QOS_FRAMES)
         probe.create_subscription(Image, topics.MASK, lambda m: got.setdefault(stamp_key(m.header.stamp),
                                                                                time.perf_counter()), QOS_FRAMES)
@@ -285,9 +296,7 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
             sent[stamp_key(img.header.stamp)] = time.perf_counter()
             pub.publish(img)
         time.sleep(1.0)
-        dropped = None if processes else nodes[2].frames_dropped
-        if launcher is not None:
-            launcher.stop_all()
+        launcher.stop_all()
         executor.shutdown()
         for node in nodes:
             node.destroy_node()
@@ -295,7 +304,7 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
     lat = sorted((got[k] - t) * 1e3 for k, t in sent.items() if k in got)
     return {"median_ms": statistics.median(lat) if lat else float("nan"),
             "p99_ms": lat[min(len(lat) - 1, int(0.99 * len(lat)))] if lat else float("nan"),
-            "frames": len(sent), "masks": len(lat), "dropped": dropped, "processes": processes}
+            "frames": len(sent), "masks": len(lat), "layout": layout}
 
 
 def load_model(args: argparse.Namespace, frames: list[Frame]) -> tuple[nn.Module, str]:
@@ -380,14 +389,13 @@ def main() -> int:
         else:
             checkpoint = args.graph_checkpoint or args.checkpoint or (
                 str(DEFAULT_CHECKPOINT) if DEFAULT_CHECKPOINT.exists() and not args.fit_steps else None)
-            for processes in (True, False):
-                g = graph_latency(model, args.graph_backend, graph_screens, processes=processes,
-                                  checkpoint=checkpoint)
-                results["graph_processes" if processes else "graph_one_process"] = g
-                how = "a process per node" if processes else "one process"
-                print(f"graph, {how} (screen published -> mask received, backend {args.graph_backend}, "
-                      f"checkpoint {checkpoint or 'the weights above'}): median {g['median_ms']:.1f} ms, "
-                      f"p99 {g['p99_ms']:.1f} ms, {g['masks']}/{g['frames']} masks", flush=True)
+            print(f"graph: screen published -> mask received, {args.graph} screens at 10 fps, backend "
+                  f"{args.graph_backend}, checkpoint {checkpoint or 'the weights above'}")
+            for layout, how in GRAPH_LAYOUTS.items():
+                g = graph_latency(model, args.graph_backend, graph_screens, layout=layout, checkpoint=checkpoint)
+                results[f"graph_{layout}"] = g
+                print(f"  {layout:12s} median {g['median_ms']:6.1f} ms, p99 {g['p99_ms']:6.1f} ms, "
+                      f"{g['masks']}/{g['frames']} masks  ({how})", flush=True)
     if args.json:
         with open(args.json, "w") as fh:
             json.dump({"args": vars(args), "weights": weights, "frames": source, "results": results}, fh, indent=1)

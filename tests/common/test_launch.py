@@ -24,8 +24,8 @@ DEMO = ROOT / "launch" / "demo.yaml"
 class Launcher:
     """The launcher in a child process, its output lines collected in a queue."""
 
-    def __init__(self, *extra: str) -> None:
-        cmd = [sys.executable, "-m", "dopus_common.cli", "launch", str(DEMO), "--ros-domain-id",
+    def __init__(self, *extra: str, launch_file: Path = DEMO) -> None:
+        cmd = [sys.executable, "-m", "dopus_common.cli", "launch", str(launch_file), "--ros-domain-id",
                str(next_domain_id()), *extra]
         self.proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                      env=dict(os.environ, PYTHONUNBUFFERED="1"))
@@ -84,6 +84,21 @@ def test_single_process_mode_talks_and_stops():
     launcher.wait_for(r"heard 'hello \d+'")
     launcher.proc.send_signal(signal.SIGINT)
     assert launcher.finish() == 0, "".join(launcher.seen)
+
+
+def test_a_group_shares_one_process_and_stops_cleanly(tmp_path):
+    grouped = tmp_path / "grouped.yaml"
+    grouped.write_text(DEMO.read_text().replace("  - module: dopus_common.nodes.demo_listener",
+                                                "  - module: dopus_common.nodes.demo_listener\n    group: pair")
+                       .replace("    parameters: {rate_hz: 2.0}", "    parameters: {rate_hz: 2.0}\n    group: pair"))
+    specs, _ = load_launch_file(grouped)
+    assert {s.group for s in specs} == {"pair"}
+    launcher = Launcher(launch_file=grouped)
+    launcher.wait_for(r"started pair \(demo_talker, demo_listener\) \(pid \d+\)")
+    launcher.wait_for(r"\[pair\].*heard 'hello \d+'")
+    launcher.proc.send_signal(signal.SIGINT)
+    assert launcher.finish() == 0, "".join(launcher.seen)
+    assert not any("started demo_talker (pid" in line for line in launcher.seen)
 
 
 def test_sigterm_is_forwarded():

@@ -152,3 +152,11 @@ def test_sequence_gaps_count_lost_messages_of_single_publishers():
     assert gaps.see("/b", 1, False) == 0 and gaps.see("/b", 9, False) == 0  # several publishers: unknown
     assert gaps.see("/c", None, True) == 0
     assert gaps.lost == 3
+
+
+def test_best_effort_gaps_are_counted_apart_from_losses(tmp_path):
+    rec = Recorder(RecorderOptions(path=str(tmp_path / "gaps.mcap")))
+    rec.count_best_effort_gap(40)
+    rec.count_lost("sequence_gap", 2)
+    stats = rec.close()
+    assert stats.best_effort_gaps == 40 and stats.dropped_total == 2

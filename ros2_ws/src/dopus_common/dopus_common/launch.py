@@ -8,16 +8,21 @@ Launch file format::
         name: talker                              # optional, the node's name (default: module's)
         params: path/to/extra.yaml                # optional, after <package>/config/<node>.yaml
         parameters: {rate_hz: 5.0}                # optional inline overrides (last word)
+        group: camera                             # optional: nodes of one group share a process
 
 Each node gets ``<package>/config/<node name>.yaml`` when it exists. In process mode every node is a
-child ``python -m <module>``; Ctrl-C/SIGTERM are forwarded, and a child that dies makes the launcher stop
-the rest and exit non-zero naming it. A child that exits 0 by itself ends the graph cleanly.
+child ``python -m <module>``, except that the nodes of one ``group`` share one child (a container,
+``python -m dopus_common.container``: like a ROS component container, for nodes that pass large
+messages, which DDS hands over without a network transport inside a process); Ctrl-C/SIGTERM are
+forwarded, and a child that dies makes the launcher stop the rest and exit non-zero naming it. A child
+that exits 0 by itself ends the graph cleanly.
 """
 
 from __future__ import annotations
 
 import importlib
 import importlib.util
+import json
 import os
 import signal
 import subprocess
@@ -42,6 +47,16 @@ class NodeSpec:
     name: str
     param_files: list[Path] = field(default_factory=list)
     parameters: dict[str, Any] = field(default_factory=dict)
+    group: str = ""  # process mode: nodes with the same non-empty group run in one process
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"module": self.module, "name": self.name, "param_files": [str(f) for f in self.param_files],
+                "parameters": self.parameters, "group": self.group}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> NodeSpec:
+        return cls(module=d["module"], name=d["name"], param_files=[Path(f) for f in d["param_files"]],
+                   parameters=dict(d["parameters"]), group=d.get("group", ""))
 
 
 def _package_dir(module: str) -> Path:
@@ -79,9 +94,10 @@ def load_launch_file(path: Path) -> tuple[list[NodeSpec], bool]:
     return specs, bool(doc.get("use_sim_time", False))
 
 
-def node_spec(module: str, name: str | None = None, params_file: Path | None = None,
+def node_spec(module: str, name: str | None = None, params_file: Path | None = None, *, group: str = "",
               **parameters: Any) -> NodeSpec:
-    """A node of ``module`` with its package's ``config/<node>.yaml``, an optional extra file and overrides."""
+    """A node of ``module`` with its package's ``config/<node>.yaml``, an optional extra file and overrides;
+    ``group``: the process it shares with the other nodes of that group (process mode)."""
     if not _module_exists(module):
         raise LaunchError(f"module '{module}' not found")
     files = []
@@ -92,7 +108,8 @@ def node_spec(module: str, name: str | None = None, params_file: Path | None = N
         if not params_file.exists():
             raise LaunchError(f"params file {params_file} not found")
         files.append(params_file)
-    return NodeSpec(module=module, name=name or _default_name(module), param_files=files, parameters=parameters)
+    return NodeSpec(module=module, name=name or _default_name(module), param_files=files, parameters=parameters,
+                    group=group)
 
 
 def _node_spec(entry: Any, base: Path, path: Path) -> NodeSpec:
@@ -106,7 +123,8 @@ def _node_spec(entry: Any, base: Path, path: Path) -> NodeSpec:
     if not isinstance(parameters, dict):
         raise LaunchError(f"{path}: 'parameters' of {entry.get('name') or entry['module']} must be a mapping")
     try:
-        return node_spec(str(entry["module"]), entry.get("name"), extra, **parameters)
+        return node_spec(str(entry["module"]), entry.get("name"), extra, group=str(entry.get("group") or ""),
+                         **parameters)
     except LaunchError as err:
         raise LaunchError(f"{path}: {err}") from err
 
@@ -159,16 +177,31 @@ class ProcessLauncher:
             sys.stdout.write(f"[{name}] {line}")
             sys.stdout.flush()
 
-    def start(self, tmpdir: Path) -> None:
+    def _processes(self) -> dict[str, list[NodeSpec]]:
+        """Child name -> its nodes: a node alone, or every node of a group (named after the group)."""
+        processes: dict[str, list[NodeSpec]] = {}
         for spec in self.specs:
-            cmd = [sys.executable, "-m", spec.module, *ros_args(spec, self.use_sim_time, tmpdir)]
+            processes.setdefault(spec.group or spec.name, []).append(spec)
+        return processes
+
+    def _command(self, name: str, specs: list[NodeSpec], tmpdir: Path) -> list[str]:
+        if len(specs) == 1 and not specs[0].group:
+            return [sys.executable, "-m", specs[0].module, *ros_args(specs[0], self.use_sim_time, tmpdir)]
+        path = tmpdir / f"group-{name}.json"
+        path.write_text(json.dumps({"use_sim_time": self.use_sim_time, "nodes": [s.to_dict() for s in specs]}))
+        return [sys.executable, "-m", "dopus_common.container", str(path)]
+
+    def start(self, tmpdir: Path) -> None:
+        for name, specs in self._processes().items():
             proc = subprocess.Popen(
-                cmd, env=self._env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                self._command(name, specs, tmpdir), env=self._env(), stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT, text=True,
                 start_new_session=True,  # signals reach children only through us, once
             )
-            self.children[spec.name] = proc
-            threading.Thread(target=self._pipe_output, args=(spec.name, proc), daemon=True).start()
-            print(f"[launch] started {spec.name} (pid {proc.pid})", flush=True)
+            self.children[name] = proc
+            threading.Thread(target=self._pipe_output, args=(name, proc), daemon=True).start()
+            members = f" ({', '.join(s.name for s in specs)})" if specs[0].group else ""
+            print(f"[launch] started {name}{members} (pid {proc.pid})", flush=True)
 
     def request_stop(self, *_: Any) -> None:
         self._stopping = True

@@ -299,6 +299,7 @@ class RecorderStats:
     dropped: Counter = field(default_factory=Counter)
     files: list[str] = field(default_factory=list)
     per_topic: Counter = field(default_factory=Counter)
+    best_effort_gaps: int = 0  # skipped on best-effort topics (telemetry, /clock): by design, not a loss
 
     @property
     def dropped_total(self) -> int:
@@ -341,6 +342,9 @@ class Recorder:
 
     def count_lost(self, kind: str, n: int = 1) -> None:
         self.stats.dropped[kind] += n
+
+    def count_best_effort_gap(self, n: int = 1) -> None:
+        self.stats.best_effort_gaps += n
 
     @property
     def current_path(self) -> str | None:

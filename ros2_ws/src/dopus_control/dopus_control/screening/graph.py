@@ -37,6 +37,9 @@ class ScreenOptions:
     domain_id: int | None = None
 
 
+SCANNER_GROUP = "scanner"  # frame grabber + HSV split in one process: a screen costs ~35 ms to cross DDS
+
+
 def default_backend() -> str:
     """The fastest inference backend that starts in seconds here (no torch.compile)."""
     import torch
@@ -48,15 +51,16 @@ def default_backend() -> str:
     return "jit_bf16" if bf16_supported() else "eager_fp32"
 
 
-def perception_nodes(checkpoint: str, backend: str, frame_size: tuple[int, int] | None = None) -> list[NodeSpec]:
+def perception_nodes(checkpoint: str, backend: str, frame_size: tuple[int, int] | None = None,
+                     split_group: str = "") -> list[NodeSpec]:
     """HSV split, segmentation and tracker; ``frame_size`` (H, W) of the duplex frames, default the configs';
-    ``backend`` "" = :func:`default_backend`."""
+    ``backend`` "" = :func:`default_backend`; ``split_group``: the process group of the HSV split."""
     split, seg = {}, {}
     if frame_size is not None:
         h, w = (int(v) for v in frame_size)
         split, seg = {"output_height": h, "output_width": w}, {"frame_height": h, "frame_width": w}
     return [
-        node_spec("dopus_perception.nodes.hsv_split", **split),
+        node_spec("dopus_perception.nodes.hsv_split", group=split_group, **split),
         node_spec("dopus_perception.nodes.segmentation", checkpoint=checkpoint, backend=backend or default_backend(),
                   **seg),
         node_spec("dopus_perception.nodes.tracker"),
@@ -79,8 +83,10 @@ def screening_nodes(opt: ScreenOptions) -> list[NodeSpec]:
     return [
         node_spec("dopus_control.nodes.robot", volunteer=opt.volunteer, use_sim_time=False, realtime=opt.realtime,
               sync_perception_s=sync),
-        node_spec("dopus_sim.nodes.frame_grabber", volunteer=opt.volunteer, source="robot", publish_clock=False),
-        *perception_nodes(opt.checkpoint, opt.backend),
+        # the 4.3 MB screen crosses no process boundary on its way to the HSV split (SCANNER_GROUP)
+        node_spec("dopus_sim.nodes.frame_grabber", volunteer=opt.volunteer, source="robot", publish_clock=False,
+                  group=SCANNER_GROUP),
+        *perception_nodes(opt.checkpoint, opt.backend, split_group=SCANNER_GROUP),
         node_spec("dopus_control.nodes.reid", enabled=opt.reid),
         *mapping_nodes(out),
         node_spec("dopus_control.nodes.screening", volunteer=opt.volunteer, branch=opt.branch,

@@ -35,7 +35,6 @@ class Frame:
     mask: np.ndarray | None = None
     label: np.ndarray | None = None
     inference_ms: float | None = None
-    mask_log_ns: int | None = None
     quality_good: bool | None = None
     quality_log_ns: int | None = None
     reid_active: bool = False
@@ -76,7 +75,7 @@ def read_recording(path: Path, keep_screens: int = 0) -> Recording:
             rec.frame(msg.header.stamp).label = _image(msg).copy()
         elif topic == topics.SEGMENTATION:
             frame = rec.frame(msg.header.stamp)
-            frame.mask, frame.mask_log_ns = _image(msg.mask).copy(), log_ns
+            frame.mask = _image(msg.mask).copy()
             frame.inference_ms = float(msg.inference_ms)
             rec.frames_dropped = max(rec.frames_dropped, int(msg.frames_dropped))
         elif topic == topics.QUALITY:
@@ -118,12 +117,6 @@ def _percentiles(values: list[float]) -> dict[str, float | None]:
     if not values:
         return {"p50": None, "p99": None}
     return {"p50": float(np.percentile(values, 50)), "p99": float(np.percentile(values, 99))}
-
-
-def _latencies_ms(frames: list[Frame], field_name: str) -> list[float]:
-    """Recorder receive time of ``field_name`` minus that of the screen with the same stamp (ms)."""
-    return [(getattr(f, field_name) - f.screen_log_ns) / 1e6 for f in frames
-            if getattr(f, field_name) is not None and f.screen_log_ns is not None]
 
 
 def _stamp_ns(msg) -> int:
@@ -179,7 +172,8 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
     iou = np.array([s[1] for s in scores]) if scores else np.zeros(0)
     start, end = sweep_window(rec)
     in_sweep = [f for key, f in rec.frames.items() if start <= key <= end]
-    pipeline = _latencies_ms(in_sweep, "quality_log_ns")
+    pipeline = [(f.quality_log_ns - f.screen_log_ns) / 1e6 for f in in_sweep
+                if f.quality_log_ns is not None and f.screen_log_ns is not None]
     screens = sum(1 for f in in_sweep if f.screen_log_ns is not None)
     masks = sum(1 for f in in_sweep if f.mask is not None)
     compounding = compounding or {}
@@ -205,7 +199,6 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
         "surface_distance_max_mm": surface.get("max_mm"),
         "segmentation_latency_ms": _percentiles([f.inference_ms for f in frames if f.inference_ms is not None]),
         "pipeline_latency_ms": _percentiles(pipeline),
-        "mask_latency_ms": _percentiles(_latencies_ms(in_sweep, "mask_log_ns")),
         "frames_dropped": int(max(rec.frames_dropped, screens - masks)),
         "per_frame": [
             {"stamp_s": f.stamp_ns * 1e-9, "dice": d, "iou": i, "reid_active": f.reid_active,

@@ -12,8 +12,10 @@ Thin wrapper around :class:`dopus_mapping.recording.Recorder`:
 - log_time = receive wall time (ns, the middleware's reception stamp, else the callback's clock);
   publish_time = header stamp when the type has a header;
 - drops are counted: ``queue_full`` (the writer thread fell behind), ``sequence_gap`` (publication
-  sequence numbers skipped on single-publisher topics: lost in the middleware or overwritten in
-  the subscription queue), ``message_lost`` (DDS events, on topics with several publishers),
+  sequence numbers skipped on reliable single-publisher topics: lost in the middleware or
+  overwritten in the subscription queue; on best-effort topics — telemetry, /clock — such gaps are
+  counted apart as ``best_effort_gaps``, since newest-wins delivery skips by design),
+  ``message_lost`` (DDS events, on topics with several publishers),
   ``write_error``; published on /diagnostics with the messages written and logged at close.
 - SIGINT/SIGTERM finish the file (``destroy_node``); after a SIGKILL the chunks written so far
   (at most ``chunk_period_s`` old) stay readable.
@@ -136,6 +138,7 @@ class RecorderNode(Node):
             self._subs[topic] = None
             self.get_logger().warning(f"recorder: not recording {topic}: type {type_name} not importable ({err})")
             return
+        best_effort = qos.reliability == ReliabilityPolicy.BEST_EFFORT
         metadata = {"type": type_name, "reliability": _qos_name(qos.reliability),
                     "durability": _qos_name(qos.durability), "depth": str(qos.depth)}
 
@@ -143,7 +146,9 @@ class RecorderNode(Node):
             received = info.get("received_timestamp") or time.time_ns()
             missing = self._gaps.see(topic, info.get("publication_sequence_number"),
                                      self._single_publisher.get(topic, False))
-            if missing:
+            if missing and best_effort:
+                self.recorder.count_best_effort_gap(missing)
+            elif missing:
                 self.recorder.count_lost("sequence_gap", missing)
             self.recorder.push(topic, type_name, data, int(received), metadata)
 
@@ -167,6 +172,7 @@ class RecorderNode(Node):
         stats = self.recorder.stats
         return {"file": self.recorder.current_path or "", "written": stats.written,
                 "dropped": stats.dropped_total, **{f"dropped_{k}": v for k, v in stats.dropped.items()},
+                "best_effort_gaps": stats.best_effort_gaps,
                 "topics": len(self.recorded_topics)}
 
     def _warning(self) -> str:
@@ -181,7 +187,8 @@ class RecorderNode(Node):
         stats = self.recorder.close()
         dropped = ", ".join(f"{k} {v}" for k, v in stats.dropped.items()) or "none"
         text = (f"recorder: wrote {stats.written} messages on {len(stats.per_topic)} topics to "
-                f"{', '.join(stats.files) or 'no file'}; dropped {stats.dropped_total} ({dropped})")
+                f"{', '.join(stats.files) or 'no file'}; dropped {stats.dropped_total} ({dropped}); "
+                f"{stats.best_effort_gaps} skipped on best-effort topics (newest-wins by design)")
         if self.context.ok():
             self.get_logger().info(text)
         else:  # after Ctrl-C the context is gone and the logger could not reach /rosout
