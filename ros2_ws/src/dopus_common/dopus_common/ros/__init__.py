@@ -260,6 +260,15 @@ class Diagnostics:
 
 
 # --- running --------------------------------------------------------------------------------------
+def log_even_after_shutdown(node: Node, text: str, level: str = "info") -> None:
+    """Log through the node while its context lives, else to stderr: after Ctrl-C the context is gone
+    and a log line could not reach /rosout (rcl would print an error instead of the line)."""
+    if node.context.ok():
+        getattr(node.get_logger(), level)(text)
+    else:
+        print(f"[{node.get_name()}] {text}", file=sys.stderr, flush=True)
+
+
 def spin_until_shutdown(executor: Executor, context: Context | None = None) -> None:
     """Spin until the context ends: Ctrl-C, SIGTERM, or a node shutting the graph down.
 

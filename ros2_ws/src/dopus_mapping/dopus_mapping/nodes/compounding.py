@@ -49,6 +49,7 @@ from dopus_common.ros import (
     ImageError,
     declare_config,
     image_to_array,
+    log_even_after_shutdown,
     pose_to_arrays,
     run_node,
     stamp_key,
@@ -271,8 +272,8 @@ class CompoundingNode(Node):
             summary = write_results(self.output_dir(), self.vessel, self.label, opts, extra)
             self.written, self.dirty = summary, False
         dice = summary.get("volume_dice")
-        self.get_logger().info(
-            f"compounding ({reason}): {summary['frames']} frames, {summary['voxels']} voxels, "
+        log_even_after_shutdown(
+            self, f"compounding ({reason}): {summary['frames']} frames, {summary['voxels']} voxels, "
             f"volume Dice {dice if dice is None else round(dice, 3)}, "
             f"{summary['compounding_time_s']:.3f} s compounding -> {self.output_dir()}")
         return summary
@@ -300,7 +301,7 @@ class CompoundingNode(Node):
                     self.process_pending(force=True)
                     self.write("shutdown")
                 except Exception as err:  # never block the shutdown
-                    self.get_logger().error(f"compounding: writing results at shutdown failed: {err}")
+                    log_even_after_shutdown(self, f"compounding: writing results at shutdown failed: {err}", "error")
         super().destroy_node()
 
 

@@ -34,7 +34,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from dopus_common import topics as dopus_topics
 from dopus_common.config import param
-from dopus_common.ros import QOS_STATE, Diagnostics, declare_config, run_node
+from dopus_common.ros import QOS_STATE, Diagnostics, declare_config, log_even_after_shutdown, run_node
 from dopus_mapping.recording import Recorder, RecorderOptions, SequenceGaps
 from dopus_msgs.msg import SweepState
 
@@ -189,10 +189,7 @@ class RecorderNode(Node):
         text = (f"recorder: wrote {stats.written} messages on {len(stats.per_topic)} topics to "
                 f"{', '.join(stats.files) or 'no file'}; dropped {stats.dropped_total} ({dropped}); "
                 f"{stats.best_effort_gaps} skipped on best-effort topics (newest-wins by design)")
-        if self.context.ok():
-            self.get_logger().info(text)
-        else:  # after Ctrl-C the context is gone and the logger could not reach /rosout
-            print(f"[recorder] {text}", file=sys.stderr, flush=True)
+        log_even_after_shutdown(self, text)
 
     def destroy_node(self) -> None:
         self.close()
