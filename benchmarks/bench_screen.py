@@ -1,10 +1,9 @@
 """End-to-end screening benchmark: runs `./dopus screen` and prints its latencies and real-time factor.
 
 What is measured (from the run's report.json):
-- segmentation latency (model forward per frame) and pipeline latency (screen -> quality decision,
-  both as received by the recorder: the 4.3 MB screen reaches the recorder's process later than the
-  HSV split beside the frame grabber, so this under-states the loop's latency by up to ~35 ms; the
-  clean screen -> mask figure is ``bench_segmentation.py --graph``), median and p99;
+- segmentation latency (model forward per frame) and pipeline latency (the screen's send time, its
+  DDS source timestamp as the recording keeps it, -> the quality decision's receipt at the recorder),
+  median and p99;
 - the real-time factor: simulated sweep time / wall time of the whole graph run (start-up included).
 
     python3 benchmarks/bench_screen.py [--length-mm 100] [--volunteer 0] [--single-process]   (standard library only)

@@ -17,6 +17,7 @@ from std_msgs.msg import String
 from dopus_common import topics
 from dopus_common.ros import QOS_FRAMES, QOS_STATE, QOS_STREAM
 from dopus_mapping.nodes.recorder import RecorderNode, dopus_topic_names
+from dopus_mapping.recording import header_stamp_ns
 from dopus_mapping.replay import has_summary, read_messages, read_truncated
 from dopus_msgs.msg import DopplerTracks, DuplexFrame, QualityStatus, SweepState
 from tests.recording.helpers import read_clean
@@ -76,8 +77,10 @@ def test_recorder_records_every_dopus_topic_readable_without_the_project(make_no
     assert clean["types"][topics.DUPLEX] == "dopus_msgs/msg/DuplexFrame"
     assert "sweep_id=7" in clean["samples"][topics.SWEEP_STATE]
     recorded = read_messages(path, [topics.QUALITY])
-    assert [m.publish_time_ns for m in recorded] == [(50 + k) * 10**9 + 1000 for k in range(n)]
     assert all(m.log_time_ns > 1.6e18 for m in recorded)  # receive wall time
+    # publish time = the publisher's send time (DDS source timestamp), a wall time just before receipt
+    assert all(0 <= m.log_time_ns - m.publish_time_ns < 5 * 10**9 for m in recorded)
+    assert [header_stamp_ns(m.data) for m in recorded] == [(50 + k) * 10**9 + 1000 for k in range(n)]
     assert recorded[0].metadata["reliability"] == "reliable"
     assert read_messages(path, [topics.SWEEP_STATE])[0].metadata["durability"] == "transient_local"
     executor.remove_node(peer)

@@ -85,7 +85,8 @@ def test_sink_writes_chunked_indexed_files(tmp_path):
     assert has_summary(path)
     msgs = read_messages(path)
     assert [m.log_time_ns for m in msgs] == list(range(1000, 1020))
-    assert msgs[3].publish_time_ns == 13 * 10**9  # the header stamp
+    assert msgs[3].publish_time_ns == 1003  # no send time given: the receive time
+    assert header_stamp_ns(msgs[3].data) == 13 * 10**9  # the sim-time stamp stays in the message
     assert msgs[0].type_name == "dopus_msgs/msg/DopplerTracks" and msgs[0].metadata["reliability"] == "reliable"
     clean = read_clean(path)
     assert clean["topics"] == {"/perception/tracks": 20}
@@ -152,6 +153,14 @@ def test_sequence_gaps_count_lost_messages_of_single_publishers():
     assert gaps.see("/b", 1, False) == 0 and gaps.see("/b", 9, False) == 0  # several publishers: unknown
     assert gaps.see("/c", None, True) == 0
     assert gaps.lost == 3
+
+
+def test_sink_keeps_the_send_time_as_publish_time(tmp_path):
+    path = tmp_path / "sent.mcap"
+    sink = McapSink(path, MessageDefinitions())
+    sink.write("/perception/tracks", "dopus_msgs/msg/DopplerTracks", _tracks(1), 5000, publish_time_ns=4000)
+    sink.close()
+    assert [(m.log_time_ns, m.publish_time_ns) for m in read_messages(path)] == [(5000, 4000)]
 
 
 def test_best_effort_gaps_are_counted_apart_from_losses(tmp_path):

@@ -7,8 +7,9 @@ without this project (``mcap_ros2.reader.read_ros2_messages``, Foxglove, ``ros2 
   ``=====…(80)\\nMSG: pkg/Name\\n<text>``; the ``.msg`` files come from the packages' share
   directories (ament index: ``<prefix>/share/<pkg>/msg/<Name>.msg``);
 - channels with message encoding ``cdr``; message data = the serialized bytes as received;
-  ``log_time`` = receive wall time (ns), ``publish_time`` = the header stamp when the type starts
-  with a ``std_msgs/Header`` (else the receive time); channel metadata keeps the publisher's QoS.
+  ``log_time`` = receive wall time (ns), ``publish_time`` = the publisher's send time (the DDS source
+  timestamp, as rosbag2 records it; else the receive time); the sim-time header stamp stays in the
+  message (``header_stamp_ns``); channel metadata keeps the publisher's QoS.
 
 Crash safety: messages are grouped into compressed chunks (zstd or lz4) and a chunk is closed when it
 holds ``chunk_bytes`` or is ``chunk_period_s`` old; the file is unbuffered, so each closed chunk (and
@@ -235,13 +236,11 @@ class McapSink:
         return self._channels[topic]
 
     def write(self, topic: str, type_name: str, data: bytes, log_time_ns: int,
-              metadata: dict[str, str] | None = None) -> None:
-        """Append one serialized message; its publish time is its header stamp when it has one."""
-        cid, has_header = self._channel(topic, type_name, metadata)
-        stamp = header_stamp_ns(data) if has_header else None
+              metadata: dict[str, str] | None = None, publish_time_ns: int | None = None) -> None:
+        """Append one serialized message; ``publish_time_ns``: when it was sent (default: ``log_time_ns``)."""
+        cid, _ = self._channel(topic, type_name, metadata)
         self._sequence[cid] += 1
-        self._writer.add_message(cid, log_time_ns, data, stamp if stamp is not None and stamp >= 0 else log_time_ns,
-                                 self._sequence[cid])
+        self._writer.add_message(cid, log_time_ns, data, publish_time_ns or log_time_ns, self._sequence[cid])
         self.stats.messages += 1
         self.stats.bytes += len(data)
         self.stats.per_topic[topic] += 1
@@ -329,9 +328,9 @@ class Recorder:
         self._thread.start()
 
     def push(self, topic: str, type_name: str, data: bytes, log_time_ns: int,
-             metadata: dict[str, str] | None = None) -> bool:
+             metadata: dict[str, str] | None = None, publish_time_ns: int | None = None) -> bool:
         try:
-            self._queue.put_nowait(("msg", topic, type_name, data, log_time_ns, metadata))
+            self._queue.put_nowait(("msg", topic, type_name, data, log_time_ns, metadata, publish_time_ns))
             return True
         except queue.Full:
             self.stats.dropped["queue_full"] += 1
@@ -371,10 +370,10 @@ class Recorder:
         if item[0] == "sweep":
             self._switch(item[1])
             return
-        _, topic, type_name, data, log_ns, metadata = item
+        _, topic, type_name, data, log_ns, metadata, publish_ns = item
         if self._sink is None:
             self._open(self._sweep)
-        self._sink.write(topic, type_name, data, log_ns, metadata)  # type: ignore[union-attr]
+        self._sink.write(topic, type_name, data, log_ns, metadata, publish_ns)  # type: ignore[union-attr]
         self.stats.written += 1
         self.stats.per_topic[topic] += 1
 

@@ -32,6 +32,7 @@ REID_SEARCHING = 2
 class Frame:
     stamp_ns: int
     screen_log_ns: int | None = None
+    screen_sent_ns: int | None = None  # the frame grabber's send time (the recording's publish time)
     mask: np.ndarray | None = None
     label: np.ndarray | None = None
     inference_ms: float | None = None
@@ -53,6 +54,12 @@ class Recording:
         return self.frames.setdefault(key, Frame(stamp_ns=key))
 
 
+def _sent_ns(publish_time_ns: int, log_time_ns: int) -> int:
+    """The send time of a recorded message: its publish time when that is a wall time near its receipt
+    (recordings made before the recorder stored the DDS source timestamp carry the sim-time stamp)."""
+    return publish_time_ns if abs(log_time_ns - publish_time_ns) < 60 * 10**9 else log_time_ns
+
+
 def _image(msg) -> np.ndarray:
     channels = 3 if msg.encoding in ("bgr8", "rgb8") else 1
     arr = np.frombuffer(bytes(msg.data), dtype=np.uint8).reshape(msg.height, msg.width, channels)
@@ -68,6 +75,7 @@ def read_recording(path: Path, keep_screens: int = 0) -> Recording:
         if topic == topics.SCREEN:
             frame = rec.frame(msg.header.stamp)
             frame.screen_log_ns = log_ns
+            frame.screen_sent_ns = _sent_ns(item.publish_time_ns, log_ns)
             if screens_seen < keep_screens:
                 rec.sample_screens[frame.stamp_ns] = _image(msg).copy()
             screens_seen += 1
@@ -172,8 +180,8 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
     iou = np.array([s[1] for s in scores]) if scores else np.zeros(0)
     start, end = sweep_window(rec)
     in_sweep = [f for key, f in rec.frames.items() if start <= key <= end]
-    pipeline = [(f.quality_log_ns - f.screen_log_ns) / 1e6 for f in in_sweep
-                if f.quality_log_ns is not None and f.screen_log_ns is not None]
+    pipeline = [(f.quality_log_ns - f.screen_sent_ns) / 1e6 for f in in_sweep
+                if f.quality_log_ns is not None and f.screen_sent_ns is not None]
     screens = sum(1 for f in in_sweep if f.screen_log_ns is not None)
     masks = sum(1 for f in in_sweep if f.mask is not None)
     compounding = compounding or {}

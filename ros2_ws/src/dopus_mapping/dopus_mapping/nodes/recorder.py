@@ -10,7 +10,7 @@ Thin wrapper around :class:`dopus_mapping.recording.Recorder`:
 - ``path`` with ``{sweep_id}`` gives one file per sweep (/robot/sweep_state's sweep_id); without it
   one file for the whole run;
 - log_time = receive wall time (ns, the middleware's reception stamp, else the callback's clock);
-  publish_time = header stamp when the type has a header;
+  publish_time = the publisher's send time (DDS source timestamp), as rosbag2 records it;
 - drops are counted: ``queue_full`` (the writer thread fell behind), ``sequence_gap`` (publication
   sequence numbers skipped on reliable single-publisher topics: lost in the middleware or
   overwritten in the subscription queue; on best-effort topics — telemetry, /clock — such gaps are
@@ -150,7 +150,8 @@ class RecorderNode(Node):
                 self.recorder.count_best_effort_gap(missing)
             elif missing:
                 self.recorder.count_lost("sequence_gap", missing)
-            self.recorder.push(topic, type_name, data, int(received), metadata)
+            self.recorder.push(topic, type_name, data, int(received), metadata,
+                               int(info.get("source_timestamp") or received))
 
         def on_lost(status) -> None:
             if not self._single_publisher.get(topic, False):  # else the sequence gaps count them already

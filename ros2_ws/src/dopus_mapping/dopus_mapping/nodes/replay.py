@@ -3,8 +3,8 @@
 ``replay(path, rate=1.0, topics=None)`` creates one publisher per recorded topic (message class
 from the schema name, QoS from the recorder's channel metadata), waits briefly for subscribers to
 match, and publishes each message's raw bytes when it is due (``rate`` 2 = twice as fast, 0 = as fast
-as possible). With ``clock=True`` it also publishes /clock from the recorded publish times (header
-stamps), unless /clock itself was recorded and is replayed. As a node (``ReplayNode``) it replays
+as possible). With ``clock=True`` it also publishes /clock from the messages' header stamps (sim
+time), unless /clock itself was recorded and is replayed. As a node (``ReplayNode``) it replays
 its ``path`` parameter once from a timer and then idles.
 """
 
@@ -24,6 +24,7 @@ from dopus_common import topics as dopus_topics
 from dopus_common.config import param
 from dopus_common.ros import QOS_CLOCK, declare_config, run_node
 from dopus_mapping.nodes.recorder import message_class
+from dopus_mapping.recording import MessageDefinitions, header_stamp_ns
 from dopus_mapping.replay import RecordedMessage, ReplayClock, ReplayStats, read_messages
 
 
@@ -118,14 +119,27 @@ def _publish_all(messages: list[RecordedMessage], pubs: dict[str, object], clock
         if pub is None:
             continue
         stats.max_lateness_s = max(stats.max_lateness_s, timer.wait(msg.log_time_ns))
-        if clock_pub is not None and msg.publish_time_ns > newest_stamp:
-            newest_stamp = msg.publish_time_ns
+        stamp = header_stamp(msg) if clock_pub is not None else None
+        if stamp is not None and stamp > newest_stamp:
+            newest_stamp = stamp
             clock_pub.publish(_clock(newest_stamp))
         pub.publish(msg.data)
         stats.messages += 1
         stats.per_topic[msg.topic] = stats.per_topic.get(msg.topic, 0) + 1
     stats.duration_s = time.monotonic() - t0
     stats.recorded_duration_s = (messages[-1].log_time_ns - messages[0].log_time_ns) * 1e-9
+
+
+_DEFINITIONS = MessageDefinitions()
+
+
+def header_stamp(msg: RecordedMessage) -> int | None:
+    """The header stamp (ns) of a recorded message whose type starts with a std_msgs/Header, else None."""
+    try:
+        has_header = bool(msg.type_name) and _DEFINITIONS.has_header(msg.type_name)
+    except Exception:  # noqa: BLE001 - a type without a definition here has no usable stamp
+        return None
+    return header_stamp_ns(msg.data) if has_header else None
 
 
 def _clock(stamp_ns: int) -> Clock:
