@@ -64,8 +64,8 @@ def make_node(ros_context, executor):
         return node
 
     yield _make
+    executor.shutdown(timeout_sec=5.0)  # first, so that the spin thread never waits on a destroyed node
     for node in nodes:
-        executor.remove_node(node)
         node.destroy_node()
 
 
