@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -109,5 +110,8 @@ def write_results(out_dir: str | Path, vessel: Compounder, label: Compounder | N
     summary["files"] = {k: str(v) for k, v in files.items()}
     summary["write_time_s"] = time.perf_counter() - t0
     summary.update(extra or {})
-    (out / "compounding.json").write_text(json.dumps(summary, indent=2) + "\n")
+    # written last and atomically: a reader that sees the file sees all of it and every other output
+    tmp = out / "compounding.json.tmp"
+    tmp.write_text(json.dumps(summary, indent=2) + "\n")
+    os.replace(tmp, out / "compounding.json")
     return summary
