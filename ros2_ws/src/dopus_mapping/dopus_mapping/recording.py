@@ -96,6 +96,7 @@ class MessageDefinitions:
         self.share_dirs = [Path(d) for d in (share_dirs if share_dirs is not None else default_share_dirs())]
         self._texts: dict[tuple[str, str], str] = {}
         self._full: dict[str, str] = {}
+        self._has_header: dict[str, bool] = {}
 
     def msg_text(self, package: str, name: str) -> str:
         key = (package, name)
@@ -128,7 +129,9 @@ class MessageDefinitions:
         return self._full[type_name]
 
     def has_header(self, type_name: str) -> bool:
-        return starts_with_header(self.msg_text(*split_type(type_name)))
+        if type_name not in self._has_header:
+            self._has_header[type_name] = starts_with_header(self.msg_text(*split_type(type_name)))
+        return self._has_header[type_name]
 
 
 def header_stamp_ns(data: bytes) -> int | None:
@@ -216,7 +219,7 @@ class McapSink:
         self._writer = Writer(self._file, chunk_size=1 << 62, compression=COMPRESSION[compression])
         self._writer.start(profile=PROFILE, library="dopus_mapping.recording")
         self._schemas: dict[str, int] = {}
-        self._channels: dict[str, tuple[int, bool]] = {}
+        self._channels: dict[str, int] = {}
         self._sequence: Counter = Counter()
         self._period = chunk_period_s
         self._chunk_bytes = chunk_bytes
@@ -226,19 +229,19 @@ class McapSink:
         self.stats = SinkStats(str(self.path))
         self.closed = False
 
-    def _channel(self, topic: str, type_name: str, metadata: dict[str, str] | None) -> tuple[int, bool]:
+    def _channel(self, topic: str, type_name: str, metadata: dict[str, str] | None) -> int:
         if topic not in self._channels:
             if type_name not in self._schemas:
                 text = self._defs.definition(type_name)
                 self._schemas[type_name] = self._writer.register_schema(type_name, "ros2msg", text.encode())
             cid = self._writer.register_channel(topic, "cdr", self._schemas[type_name], dict(metadata or {}))
-            self._channels[topic] = (cid, self._defs.has_header(type_name))
+            self._channels[topic] = cid
         return self._channels[topic]
 
     def write(self, topic: str, type_name: str, data: bytes, log_time_ns: int,
               metadata: dict[str, str] | None = None, publish_time_ns: int | None = None) -> None:
         """Append one serialized message; ``publish_time_ns``: when it was sent (default: ``log_time_ns``)."""
-        cid, _ = self._channel(topic, type_name, metadata)
+        cid = self._channel(topic, type_name, metadata)
         self._sequence[cid] += 1
         self._writer.add_message(cid, log_time_ns, data, publish_time_ns or log_time_ns, self._sequence[cid])
         self.stats.messages += 1

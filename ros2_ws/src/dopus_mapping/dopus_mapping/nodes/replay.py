@@ -136,8 +136,8 @@ _DEFINITIONS = MessageDefinitions()
 def header_stamp(msg: RecordedMessage) -> int | None:
     """The header stamp (ns) of a recorded message whose type starts with a std_msgs/Header, else None."""
     try:
-        has_header = bool(msg.type_name) and _DEFINITIONS.has_header(msg.type_name)
-    except Exception:  # noqa: BLE001 - a type without a definition here has no usable stamp
+        has_header = _DEFINITIONS.has_header(msg.type_name)  # cached per type
+    except (ValueError, FileNotFoundError):  # no type name, or no definition here: no usable stamp
         return None
     return header_stamp_ns(msg.data) if has_header else None
 
