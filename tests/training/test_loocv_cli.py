@@ -67,12 +67,20 @@ def test_cli_train_then_evaluate(data_dir: Path, tmp_path: Path):
     assert _run("evaluate", "--checkpoint", str(out / "best.pt"), "--data", str(data_dir), "--volunteer", "2",
                 "--out", str(ev), "--device", "cpu") == 0
     assert json.loads((ev / "evaluation.json").read_text())["volunteers"] == [2]
+    tuned = tmp_path / "tuned"
+    assert _run("train", "--model", "unet_b", "--fold", "2", "--preset", "smoke", "--epochs", "1", "--input-size",
+                "48", "--lr", "0.001", "--init", str(out / "best.pt"), "--data", str(data_dir), "--out", str(tuned),
+                "--device", "cpu", "--quiet") == 0
+    preset = json.loads((tuned / "metrics.json").read_text())["preset"]
+    assert preset["input_size"] == 48 and preset["lr"] == 0.001
 
 
 def test_cli_reports_bad_input(data_dir: Path, tmp_path: Path):
     common = ["--data", str(data_dir), "--out", str(tmp_path / "x"), "--device", "cpu"]
     assert _run("train", "--model", "no_such_net", "--fold", "0", *common) == 2
     assert _run("train", "--fold", "8", "--preset", "smoke", *common) == 2
+    assert _run("train", "--fold", "0", "--preset", "smoke", "--input-size", "40", *common) == 2  # not a multiple of 16
+    assert _run("train", "--fold", "0", "--preset", "smoke", "--init", str(tmp_path / "missing.pt"), *common) == 2
     assert _run("evaluate", "--checkpoint", str(tmp_path / "missing.pt"), *common) == 2
     assert _run("loocv", "--models", "unet_b", "--preset", "smoke", "--data", str(tmp_path / "nodata"),
                 "--out", str(tmp_path / "y")) == 2

@@ -119,3 +119,37 @@ def test_bf16_autocast_training_runs(data_dir: Path, tmp_path: Path):
     job.preset.soft_labels = True
     metrics = train(job)
     assert 0.0 < metrics["history"][0]["train_loss"] < 1.0
+
+
+def test_init_starts_from_the_checkpoints_weights_at_another_input_size(data_dir: Path, tmp_path: Path, monkeypatch):
+    train(_job(data_dir, tmp_path / "a", epochs=2))
+    init = tmp_path / "a" / "best.pt"
+    start: dict[str, torch.Tensor] = {}
+    real_epoch = train_module.Trainer._train_epoch
+
+    def first_epoch_sees_init(self, epoch):
+        if not start:
+            start.update({k: v.clone() for k, v in self.model.state_dict().items()})
+        return real_epoch(self, epoch)
+
+    monkeypatch.setattr(train_module.Trainer, "_train_epoch", first_epoch_sees_init)
+    job = _job(data_dir, tmp_path / "b", epochs=1, init=init)
+    job.preset.input_size = 48
+    train(job)
+    init_model, _ = load_checkpoint(init)
+    assert all(torch.equal(start[k], v) for k, v in init_model.state_dict().items())
+    info = read_checkpoint_info(tmp_path / "b" / "best.pt")
+    assert info.input_size == (48, 48)
+    assert info.provenance["init_checkpoint"]["input_size"] == [32, 32]
+    assert info.provenance["init_checkpoint"]["command"] == "pytest"
+
+
+def test_init_refuses_another_network_and_a_bad_file(data_dir: Path, tmp_path: Path):
+    train(_job(data_dir, tmp_path / "a", epochs=1))
+    other = TrainJob(model="unet_b", fold=2, data=data_dir, out=tmp_path / "b", preset=get_preset("smoke"),
+                     device="cpu", quiet=True, model_kwargs=SMALL, init=tmp_path / "a" / "best.pt")
+    with pytest.raises(TrainError, match="unet_bd"):
+        train(other)
+    (tmp_path / "junk.pt").write_bytes(b"not a checkpoint")
+    with pytest.raises(TrainError, match="--init"):
+        train(_job(data_dir, tmp_path / "c", epochs=1, init=tmp_path / "junk.pt"))

@@ -41,6 +41,10 @@ def _add_train(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--fold", type=int, required=True, help="volunteer held out (0-6); -1 = train on all of 0-6")
     _add_preset(p)
     _add_common(p)
+    p.add_argument("--init", type=Path, default=None,
+                   help="start from this checkpoint's weights (fine-tuning; same model), e.g. at another --input-size")
+    p.add_argument("--input-size", type=int, default=None, help="override the preset's network input side (px)")
+    p.add_argument("--lr", type=float, default=None, help="override the preset's learning rate")
     p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
     p.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
     p.add_argument("--fp16-weights", action="store_true", help="store best.pt in float16 (half the size)")
@@ -76,7 +80,8 @@ def _command() -> str:
 def _preset(args: argparse.Namespace):
     from .training.presets import get_preset
 
-    return get_preset(args.preset, max_epochs=args.epochs, seed=args.seed)
+    return get_preset(args.preset, max_epochs=args.epochs, seed=args.seed,
+                      input_size=getattr(args, "input_size", None), lr=getattr(args, "lr", None))
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -89,7 +94,7 @@ def cmd_train(args: argparse.Namespace) -> int:
     try:
         model_spec(args.model)
         job = TrainJob(model=args.model, fold=args.fold, data=args.data, out=args.out, preset=_preset(args),
-                       resume=args.resume, device=args.device, threads=args.threads,
+                       init=args.init, resume=args.resume, device=args.device, threads=args.threads,
                        fp16_weights=args.fp16_weights, quiet=args.quiet, command=_command())
         metrics = train(job)
     except (ConfigError, DataError, TrainError, UnknownModelError) as err:

@@ -32,7 +32,7 @@ from torch.utils.data import DataLoader
 
 from dopus_common.progress import Progress
 
-from ..checkpoint import load_checkpoint, save_checkpoint
+from ..checkpoint import CheckpointError, CheckpointInfo, load_checkpoint, save_checkpoint
 from ..models import build_model, count_parameters
 from .augment import PAPER_RANGES
 from .data import LOOCV_VOLUNTEERS, DrawSampler, FoldSplit, SequenceDataset, fold_split, read_file_attrs
@@ -64,6 +64,7 @@ class TrainJob:
     fp16_weights: bool = False
     quiet: bool = False
     model_kwargs: dict[str, Any] = field(default_factory=dict)
+    init: Path | None = None  # start from these weights (fine-tuning), not from a random init
     pool: tuple[int, ...] = LOOCV_VOLUNTEERS
     command: str = field(default_factory=lambda: " ".join(sys.argv))
 
@@ -252,12 +253,26 @@ class Trainer:
         self.precision = choose_precision(self.preset.precision, self.device)
         self.split = fold_split(job.data, job.fold, self.preset.val_fraction, self.preset.seed, job.pool)
         torch.manual_seed(self.preset.seed)
-        self.model = build_model(job.model, **job.model_kwargs).to(self.device)
+        self.model = build_model(job.model, **job.model_kwargs)
+        self.init_info = self._load_init(job.init) if job.init is not None else None
+        self.model.to(self.device)
         self.optimizer = torch.optim.Adam(self.model.parameters(), lr=self.preset.lr)
         self.scheduler = torch.optim.lr_scheduler.StepLR(self.optimizer, self.preset.lr_halve_every, gamma=0.5)
         self.scaler = torch.amp.GradScaler("cuda") if self.precision.scaler else None
         self.train_loader, self.val_loader, self.sampler = make_loaders(self.split, self.preset)
         self.state = RunState()
+
+    def _load_init(self, path: Path) -> CheckpointInfo:
+        """Copy the weights of checkpoint ``path`` into the new model; it must be the same network."""
+        try:
+            init_model, info = load_checkpoint(path)
+        except CheckpointError as err:
+            raise TrainError(f"--init: {err}") from err
+        if info.model_name != self.job.model or dict(info.model_kwargs) != dict(self.model.model_kwargs):
+            raise TrainError(f"--init {path} holds {info.model_name} {info.model_kwargs}, not {self.job.model} "
+                             f"{dict(self.model.model_kwargs)}")
+        self.model.load_state_dict({k: v.float() for k, v in init_model.state_dict().items()})
+        return info
 
     # -- persistence
     def _save_last(self) -> None:
@@ -319,6 +334,7 @@ class Trainer:
             "data_dir": str(Path(self.job.data).resolve()),
             "data_seed": seeds[0] if len(seeds) == 1 else seeds,
             "data_attrs": attrs,
+            "init_checkpoint": self._init_provenance(),
             "epochs": self.state.epoch,
             "best_epoch": self.state.best_epoch,
             "val_loss": self.state.best_loss,
@@ -329,6 +345,13 @@ class Trainer:
             "git_commit": git_commit(),
             "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
         }
+
+    def _init_provenance(self) -> dict[str, Any] | None:
+        if self.init_info is None:
+            return None
+        info = self.init_info
+        return {"path": info.path, "input_size": list(info.input_size), "command": info.provenance.get("command"),
+                "epochs": info.provenance.get("epochs"), "git_commit": info.provenance.get("git_commit")}
 
     def metrics(self, seconds: float) -> dict[str, Any]:
         s = self.state
