@@ -1,6 +1,7 @@
 """Segmentation speed per inference backend, against the fp32 eager baseline measured in the same run.
 
     .venv/bin/python benchmarks/bench_segmentation.py                  # DopUS-Net(4), 320x320, 2 threads
+    OMP_WAIT_POLICY=ACTIVE .venv/bin/python benchmarks/bench_segmentation.py  # the same, cores of its own
     .venv/bin/python benchmarks/bench_segmentation.py --fit-steps 300  # trained-ish weights first (~5 min)
 
 For every backend: median and p99 ms per frame (``Segmenter.step``: uint8 frame in -> mask and
@@ -9,7 +10,8 @@ probability back as numpy), the speed-up over ``eager_fp32`` and the Dice of its
 in interleaved rounds so that load from other processes on a shared machine hits all of them alike.
 With CUDA present the CUDA backends are timed too, against the paper's 9 ms (GTX Titan X).
 
-Weights: ``--checkpoint`` (default: the package's DEFAULT_CHECKPOINT when it exists); otherwise random
+Weights: ``--checkpoint`` (default: the shipped weights — at ``--size 320`` the file fine-tuned at 320 x 320,
+``weights/dopusnet4_320.pt``, else ``weights/dopusnet4.pt``, trained at 128 x 128); without them random
 weights made realistic — BatchNorm statistics calibrated on the frames and the head bias set so that
 ~5 % of pixels are vessel — optionally trained first for ``--fit-steps`` on synthetic sequences.
 Frames come from the simulator (dopus_sim) when importable, else from a synthetic generator.
@@ -19,7 +21,9 @@ from __future__ import annotations
 
 import os
 
-os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")  # before torch loads OpenMP: see docs/perception/README.md
+# before torch loads OpenMP (docs/perception/README.md): PASSIVE for a machine shared with the rest of the graph;
+# OMP_WAIT_POLICY=ACTIVE in the environment times inference on cores of its own
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 import argparse
 import json
@@ -27,13 +31,14 @@ import statistics
 import sys
 import time
 from collections.abc import Iterator
+from pathlib import Path
 
 import cv2
 import numpy as np
 import torch
 from torch import nn
 
-from dopus_perception.checkpoint import DEFAULT_CHECKPOINT, load_checkpoint, save_checkpoint
+from dopus_perception.checkpoint import CHECKPOINT_320, DEFAULT_CHECKPOINT, load_checkpoint, save_checkpoint
 from dopus_perception.hsv import split_screen
 from dopus_perception.inference import BACKENDS, BackendError, bf16_supported
 from dopus_perception.models import build_model
@@ -142,6 +147,11 @@ def quick_fit(model: nn.Module, steps: int, size: int = 128, seq: int = 4, batch
     return model.eval()
 
 
+def openmp_settings() -> str:
+    spin = os.environ.get("GOMP_SPINCOUNT")
+    return f"OMP_WAIT_POLICY={os.environ['OMP_WAIT_POLICY']}" + (f" GOMP_SPINCOUNT={spin}" if spin else "")
+
+
 def dice(a: np.ndarray, b: np.ndarray) -> float:
     a, b = a > 0, b > 0
     total = int(a.sum()) + int(b.sum())
@@ -231,16 +241,16 @@ GRAPH_LAYOUTS = {
 
 
 def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps: float = 10.0,
-                  layout: str = "grouped", checkpoint: str | None = None) -> dict:
+                  layout: str = "grouped", checkpoint: str | None = None, threads: int = 0) -> dict:
     """Screen published -> mask received, through the HSV split and segmentation nodes over DDS.
 
     This process publishes the screens and receives the masks; ``layout`` (GRAPH_LAYOUTS) places the
     HSV split and segmentation nodes: ``grouped`` runs the HSV split here, beside the screen source, as
     ``./dopus screen`` groups it with the frame grabber, and the segmentation in a process of its own.
-    ``checkpoint``: the file the segmentation node loads (default: ``model`` saved to a temp file)."""
+    ``checkpoint``: the file the segmentation node loads (default: ``model`` saved to a temp file);
+    ``threads``: its ``num_threads`` parameter (0: the node's default)."""
     import tempfile
     import threading
-    from pathlib import Path
 
     import rclpy
     from rclpy.executors import MultiThreadedExecutor
@@ -252,12 +262,14 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
     from dopus_common import topics
     from dopus_common.launch import ProcessLauncher, node_spec
     from dopus_common.ros import QOS_FRAMES, array_to_image, sec_to_stamp, stamp_key
+    from dopus_msgs.msg import DuplexFrame
     from dopus_perception.checkpoint import save_checkpoint
     from dopus_perception.nodes.hsv_split import HsvSplitNode
     from dopus_perception.nodes.segmentation import SegmentationNode
 
     sent: dict[int, float] = {}
     got: dict[int, float] = {}
+    got_duplex: dict[int, float] = {}
     domain = 100 + os.getpid() % 100
     with tempfile.TemporaryDirectory() as tmp:
         path = checkpoint or save_checkpoint(Path(tmp) / "bench.pt", model)
@@ -270,15 +282,19 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
         else:
             children.append(node_spec("dopus_perception.nodes.hsv_split"))
         if layout == "one_process":
-            params = [Parameter("checkpoint", value=str(path)), Parameter("backend", value=backend)]
+            params = [Parameter("checkpoint", value=str(path)), Parameter("backend", value=backend),
+                      Parameter("num_threads", value=threads)]
             nodes.append(SegmentationNode(context=context, parameter_overrides=params))
         else:
-            children.append(node_spec("dopus_perception.nodes.segmentation", checkpoint=str(path), backend=backend))
+            children.append(node_spec("dopus_perception.nodes.segmentation", checkpoint=str(path), backend=backend,
+                                      num_threads=threads))
         launcher = ProcessLauncher(children, use_sim_time=False, domain_id=domain)
         launcher.start(Path(tmp))
         pub = probe.create_publisher(Image, topics.SCREEN, QOS_FRAMES)
         probe.create_subscription(Image, topics.MASK, lambda m: got.setdefault(stamp_key(m.header.stamp),
                                                                                time.perf_counter()), QOS_FRAMES)
+        probe.create_subscription(DuplexFrame, topics.DUPLEX, lambda m: got_duplex.setdefault(
+            stamp_key(m.header.stamp), time.perf_counter()), QOS_FRAMES)
         executor = MultiThreadedExecutor(num_threads=4, context=context)
         for node in nodes:
             executor.add_node(node)
@@ -302,13 +318,23 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
             node.destroy_node()
         context.try_shutdown()
     lat = sorted((got[k] - t) * 1e3 for k, t in sent.items() if k in got)
+    to_duplex = [(got_duplex[k] - t) * 1e3 for k, t in sent.items() if k in got_duplex]
+    to_mask = [(got[k] - got_duplex[k]) * 1e3 for k in sent if k in got and k in got_duplex]
     return {"median_ms": statistics.median(lat) if lat else float("nan"),
             "p99_ms": lat[min(len(lat) - 1, int(0.99 * len(lat)))] if lat else float("nan"),
+            "screen_to_duplex_ms": statistics.median(to_duplex) if to_duplex else float("nan"),
+            "duplex_to_mask_ms": statistics.median(to_mask) if to_mask else float("nan"),
             "frames": len(sent), "masks": len(lat), "layout": layout}
 
 
+def shipped_checkpoint(size: int) -> Path | None:
+    """The shipped weights trained at ``size`` (320: the fine-tuned file), else the default ones, if present."""
+    path = CHECKPOINT_320 if size == 320 and CHECKPOINT_320.exists() else DEFAULT_CHECKPOINT
+    return path if path.exists() else None
+
+
 def load_model(args: argparse.Namespace, frames: list[Frame]) -> tuple[nn.Module, str]:
-    default = DEFAULT_CHECKPOINT if DEFAULT_CHECKPOINT.exists() and not args.fit_steps else None
+    default = shipped_checkpoint(args.size) if not args.fit_steps else None
     path = args.checkpoint or default
     if path is not None:
         model, info = load_checkpoint(path)
@@ -350,6 +376,9 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--graph", type=int, default=0, metavar="N",
                    help="also time N simulator screens at 10 fps through the HSV split + segmentation nodes")
     p.add_argument("--graph-backend", default="auto")
+    p.add_argument("--graph-threads", type=int, default=0,
+                   help="num_threads of the graph's segmentation node (0: its default)")
+    p.add_argument("--graph-layouts", nargs="*", default=list(GRAPH_LAYOUTS), choices=list(GRAPH_LAYOUTS))
     p.add_argument("--graph-checkpoint", default=None,
                    help="checkpoint of the graph run (default: --checkpoint, else the shipped weights)")
     p.add_argument("--save-fit", default=None, help="save the --fit-steps weights as a checkpoint here")
@@ -372,7 +401,7 @@ def main() -> int:
     if torch.cuda.is_available() and not args.backends:
         names += ["cuda_fp32", "cuda_fp16"]
     print(f"model {args.model}, {args.size}x{args.size}, {torch.get_num_threads()} threads, weights: {weights}; "
-          f"frames: {source}, {len(frames)} per sequence x {args.rounds} rounds; load average "
+          f"frames: {source}, {len(frames)} per sequence x {args.rounds} rounds; {openmp_settings()}; load average "
           f"{os.getloadavg()[0]:.1f}", flush=True)
     results = measure(build_segmenters(model, names, args.size), frames, args.rounds)
     print_table(results, "eager_fp32")
@@ -390,12 +419,16 @@ def main() -> int:
             checkpoint = args.graph_checkpoint or args.checkpoint or (
                 str(DEFAULT_CHECKPOINT) if DEFAULT_CHECKPOINT.exists() and not args.fit_steps else None)
             print(f"graph: screen published -> mask received, {args.graph} screens at 10 fps, backend "
-                  f"{args.graph_backend}, checkpoint {checkpoint or 'the weights above'}")
-            for layout, how in GRAPH_LAYOUTS.items():
-                g = graph_latency(model, args.graph_backend, graph_screens, layout=layout, checkpoint=checkpoint)
+                  f"{args.graph_backend}, threads {args.graph_threads or 'default'}, checkpoint "
+                  f"{checkpoint or 'the weights above'}")
+            for layout in args.graph_layouts:
+                how = GRAPH_LAYOUTS[layout]
+                g = graph_latency(model, args.graph_backend, graph_screens, layout=layout, checkpoint=checkpoint,
+                                  threads=args.graph_threads)
                 results[f"graph_{layout}"] = g
                 print(f"  {layout:12s} median {g['median_ms']:6.1f} ms, p99 {g['p99_ms']:6.1f} ms, "
-                      f"{g['masks']}/{g['frames']} masks  ({how})", flush=True)
+                      f"{g['masks']}/{g['frames']} masks; medians screen -> duplex {g['screen_to_duplex_ms']:.1f} ms, "
+                      f"duplex -> mask {g['duplex_to_mask_ms']:.1f} ms  ({how})", flush=True)
     if args.json:
         with open(args.json, "w") as fh:
             json.dump({"args": vars(args), "weights": weights, "frames": source, "results": results}, fh, indent=1)

@@ -27,6 +27,8 @@ FORMAT_VERSION = 1
 NORMALISATION: dict[str, float] = {"scale": 255.0, "mean": 0.5, "std": 0.5}
 DEFAULT_INPUT_SIZE = (320, 320)
 DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "weights" / "dopusnet4.pt"
+# the same network fine-tuned at the paper's 320 x 320 (for a GPU, or CPU cores of its own: docs/perception)
+CHECKPOINT_320 = DEFAULT_CHECKPOINT.with_name("dopusnet4_320.pt")
 _REQUIRED = ("format_version", "model_name", "model_kwargs", "input_size", "normalisation", "state_dict")
 
 

@@ -30,6 +30,7 @@ from dopus_common.ros import (
     run_node,
     stamp_key,
 )
+from dopus_common.ros.intraprocess import LocalSubscription
 from dopus_msgs.msg import DuplexFrame, SweepState
 from dopus_perception.hsv import HsvSplitConfig, ScreenError, split_screen
 
@@ -57,7 +58,7 @@ class HsvSplitNode(Node):
         self._poses: deque[PoseStamped] = deque(maxlen=POSE_HISTORY)
         self._spacing = screen.mm_per_px(self.cfg.output_width, self.cfg.output_height)
         self._pub = self.create_publisher(DuplexFrame, topics.DUPLEX, QOS_FRAMES)
-        self.create_subscription(Image, topics.SCREEN, self.on_screen, QOS_FRAMES)
+        self.screens = LocalSubscription(self, Image, topics.SCREEN, self.on_screen, QOS_FRAMES)
         self.create_subscription(PoseStamped, topics.PROBE_POSE, self.on_pose, QOS_STREAM)
         self.create_subscription(SweepState, topics.SWEEP_STATE, self.on_sweep_state, QOS_STATE)
         self._diagnostics = Diagnostics(self, "hsv_split", self._diagnostic_values)

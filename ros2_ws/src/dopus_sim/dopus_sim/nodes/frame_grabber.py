@@ -36,6 +36,7 @@ from dopus_common.ros import (
     sec_to_stamp,
     stamp_to_sec,
 )
+from dopus_common.ros.intraprocess import LocalPublisher
 from dopus_sim.grabber import FrameGrabberConfig, GrabberCore
 
 
@@ -47,7 +48,8 @@ class FrameGrabber(Node):
         self.cfg = declare_config(self, FrameGrabberConfig)
         self.core = GrabberCore(self.cfg)
         self.drops = DropCounter(self)
-        self.screen_pub = self.create_publisher(Image, topics.SCREEN, QOS_FRAMES)
+        # handed to an HSV split in this process without DDS (the 4.3 MB screen: dopus_common.ros.intraprocess)
+        self.screen_pub = LocalPublisher(self, Image, topics.SCREEN, QOS_FRAMES)
         self.label_pub = self.create_publisher(Image, topics.LABEL, QOS_FRAMES)
         inputs = MutuallyExclusiveCallbackGroup()   # robot inputs are not starved by a busy render timer
         self.create_subscription(PoseStamped, topics.PROBE_POSE, self.on_pose, QOS_STREAM, callback_group=inputs)
