@@ -262,7 +262,8 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
     from dopus_common import topics
     from dopus_common.launch import ProcessLauncher, node_spec
     from dopus_common.ros import QOS_FRAMES, array_to_image, sec_to_stamp, stamp_key
-    from dopus_msgs.msg import DuplexFrame
+    from dopus_common.ros.intraprocess import LocalPublisher
+    from dopus_msgs.msg import DuplexFrame, SegmentationResult
     from dopus_perception.checkpoint import save_checkpoint
     from dopus_perception.nodes.hsv_split import HsvSplitNode
     from dopus_perception.nodes.segmentation import SegmentationNode
@@ -270,6 +271,7 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
     sent: dict[int, float] = {}
     got: dict[int, float] = {}
     got_duplex: dict[int, float] = {}
+    in_node: list[tuple[float, float]] = []  # (inference_ms, processing_ms) the node reports
     domain = 100 + os.getpid() % 100
     with tempfile.TemporaryDirectory() as tmp:
         path = checkpoint or save_checkpoint(Path(tmp) / "bench.pt", model)
@@ -290,11 +292,14 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
                                       num_threads=threads))
         launcher = ProcessLauncher(children, use_sim_time=False, domain_id=domain)
         launcher.start(Path(tmp))
-        pub = probe.create_publisher(Image, topics.SCREEN, QOS_FRAMES)
+        # as the frame grabber publishes: handed over to an HSV split in this process, DDS for the others
+        pub = LocalPublisher(probe, Image, topics.SCREEN, QOS_FRAMES)
         probe.create_subscription(Image, topics.MASK, lambda m: got.setdefault(stamp_key(m.header.stamp),
                                                                                time.perf_counter()), QOS_FRAMES)
         probe.create_subscription(DuplexFrame, topics.DUPLEX, lambda m: got_duplex.setdefault(
             stamp_key(m.header.stamp), time.perf_counter()), QOS_FRAMES)
+        probe.create_subscription(SegmentationResult, topics.SEGMENTATION, lambda m: in_node.append(
+            (m.inference_ms, m.processing_ms)), QOS_FRAMES)
         executor = MultiThreadedExecutor(num_threads=4, context=context)
         for node in nodes:
             executor.add_node(node)
@@ -324,6 +329,8 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
             "p99_ms": lat[min(len(lat) - 1, int(0.99 * len(lat)))] if lat else float("nan"),
             "screen_to_duplex_ms": statistics.median(to_duplex) if to_duplex else float("nan"),
             "duplex_to_mask_ms": statistics.median(to_mask) if to_mask else float("nan"),
+            "node_inference_ms": statistics.median(r[0] for r in in_node[-len(sent):]) if in_node else float("nan"),
+            "node_processing_ms": statistics.median(r[1] for r in in_node[-len(sent):]) if in_node else float("nan"),
             "frames": len(sent), "masks": len(lat), "layout": layout}
 
 
@@ -428,7 +435,8 @@ def main() -> int:
                 results[f"graph_{layout}"] = g
                 print(f"  {layout:12s} median {g['median_ms']:6.1f} ms, p99 {g['p99_ms']:6.1f} ms, "
                       f"{g['masks']}/{g['frames']} masks; medians screen -> duplex {g['screen_to_duplex_ms']:.1f} ms, "
-                      f"duplex -> mask {g['duplex_to_mask_ms']:.1f} ms  ({how})", flush=True)
+                      f"duplex -> mask {g['duplex_to_mask_ms']:.1f} ms (in the node {g['node_processing_ms']:.1f} ms, "
+                      f"model {g['node_inference_ms']:.1f} ms)  ({how})", flush=True)
     if args.json:
         with open(args.json, "w") as fh:
             json.dump({"args": vars(args), "weights": weights, "frames": source, "results": results}, fh, indent=1)
