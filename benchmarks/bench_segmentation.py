@@ -158,10 +158,13 @@ def dice(a: np.ndarray, b: np.ndarray) -> float:
     return 1.0 if total == 0 else 2.0 * int((a & b).sum()) / total
 
 
-def run_sequence(seg: Segmenter, frames: list[Frame]) -> tuple[list[float], list[np.ndarray]]:
+def run_sequence(seg: Segmenter, frames: list[Frame], fps: float = 0.0) -> tuple[list[float], list[np.ndarray]]:
+    """Time ``seg.step`` per frame: back to back, or one frame every 1/``fps`` s (the CPU idles in between)."""
     seg.reset()
     times, masks = [], []
     for b, d in frames:
+        if fps:
+            time.sleep(max(0.0, 1.0 / fps - (times[-1] / 1e3 if times else 0.0)))
         start = time.perf_counter()
         out = seg.step(b, d)
         times.append((time.perf_counter() - start) * 1e3)
@@ -183,13 +186,14 @@ def build_segmenters(model: nn.Module, names: list[str], size: int) -> dict[str,
     return built
 
 
-def measure(built: dict[str, tuple[Segmenter, float]], frames: list[Frame], rounds: int) -> dict[str, dict]:
+def measure(built: dict[str, tuple[Segmenter, float]], frames: list[Frame], rounds: int,
+            fps: float = 0.0) -> dict[str, dict]:
     """Interleaved rounds over all backends; masks of the first round for the Dice."""
     times: dict[str, list[float]] = {n: [] for n in built}
     masks: dict[str, list[np.ndarray]] = {}
     for r in range(rounds):
         for name, (seg, _) in built.items():
-            t, m = run_sequence(seg, frames)
+            t, m = run_sequence(seg, frames, fps)
             times[name] += t[1:] if r == 0 else t  # the very first frame may still warm caches
             masks.setdefault(name, m)
     ref = masks.get("eager_fp32") or masks.get("cuda_fp32")
@@ -377,6 +381,8 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--frames", type=int, default=20, help="frames per sequence (state carried through)")
     p.add_argument("--rounds", type=int, default=3)
+    p.add_argument("--pace-fps", type=float, default=0.0,
+                   help="feed frames at this rate, as the scanner does (default 0: back to back)")
     p.add_argument("--backends", nargs="*", default=None, help=f"default: {' '.join(CPU_BACKENDS)} (+ CUDA)")
     p.add_argument("--fit-steps", type=int, default=0)
     p.add_argument("--synthetic", action="store_true", help="synthetic frames even when dopus_sim is present")
@@ -408,9 +414,10 @@ def main() -> int:
     if torch.cuda.is_available() and not args.backends:
         names += ["cuda_fp32", "cuda_fp16"]
     print(f"model {args.model}, {args.size}x{args.size}, {torch.get_num_threads()} threads, weights: {weights}; "
-          f"frames: {source}, {len(frames)} per sequence x {args.rounds} rounds; {openmp_settings()}; load average "
+          f"frames: {source}, {len(frames)} per sequence x {args.rounds} rounds"
+          f"{f' at {args.pace_fps:g} fps' if args.pace_fps else ', back to back'}; {openmp_settings()}; load average "
           f"{os.getloadavg()[0]:.1f}", flush=True)
-    results = measure(build_segmenters(model, names, args.size), frames, args.rounds)
+    results = measure(build_segmenters(model, names, args.size), frames, args.rounds, args.pace_fps)
     print_table(results, "eager_fp32")
     print(f"HSV split (1600x900 screen -> 2 x {args.size}^2): {hsv_split_ms():.2f} ms median")
     for name in ("cuda_fp32", "cuda_fp16"):
