@@ -8,6 +8,7 @@ import pytest
 import torch
 
 from dopus_perception.checkpoint import (
+    CHECKPOINT_320,
     DEFAULT_CHECKPOINT,
     FORMAT_VERSION,
     NORMALISATION,
@@ -149,3 +150,11 @@ def test_model_not_from_the_registry(tmp_path: Path) -> None:
 
 def test_default_checkpoint_lives_in_the_package() -> None:
     assert DEFAULT_CHECKPOINT.name == "dopusnet4.pt" and DEFAULT_CHECKPOINT.parent.name == "weights"
+
+
+def test_the_320_weights_are_dopusnet4_fine_tuned_from_the_shipped_ones() -> None:
+    info = read_checkpoint_info(CHECKPOINT_320)
+    assert info.model_name == "dopusnet4" and info.input_size == (320, 320) and info.weights_dtype == "float16"
+    init = info.provenance["init_checkpoint"]
+    assert init["input_size"] == [128, 128] and init["path"].endswith("weights/dopusnet4.pt")
+    assert info.provenance["held_out_volunteer"] is None  # trained on volunteers 0-6; 7-9 stay unseen
