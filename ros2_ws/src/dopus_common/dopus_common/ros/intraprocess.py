@@ -1,8 +1,8 @@
 """Intra-process delivery of large messages between nodes that share one rclpy context (one process).
 
 rclpy has no intra-process transport: a 1600 x 900 screen (4.3 MB) published to a node in the same
-process still goes through Fast DDS, and reaches the subscription's callback ~12 ms after
-``publish()`` returns on this machine (``benchmarks/bench_dds.py --in-process``). Like rclcpp's
+process still goes through Fast DDS and reaches the subscription's callback ~18 ms after ``publish()``
+on this machine, ~1 ms when handed over (``benchmarks/bench_dds.py`` times both). Like rclcpp's
 intra-process communication, a :class:`LocalPublisher` hands the message object itself to the
 :class:`LocalSubscription` s of its topic in the same context (run as a task of the subscriber's
 executor: no copy, no serialisation), and publishes over DDS only when a subscriber outside the process
