@@ -275,7 +275,7 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
     sent: dict[int, float] = {}
     got: dict[int, float] = {}
     got_duplex: dict[int, float] = {}
-    in_node: list[tuple[float, float]] = []  # (inference_ms, processing_ms) the node reports
+    in_node: dict[int, tuple[float, float]] = {}  # stamp -> (inference_ms, processing_ms) the node reports
     domain = 100 + os.getpid() % 100
     with tempfile.TemporaryDirectory() as tmp:
         path = checkpoint or save_checkpoint(Path(tmp) / "bench.pt", model)
@@ -302,8 +302,8 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
                                                                                time.perf_counter()), QOS_FRAMES)
         probe.create_subscription(DuplexFrame, topics.DUPLEX, lambda m: got_duplex.setdefault(
             stamp_key(m.header.stamp), time.perf_counter()), QOS_FRAMES)
-        probe.create_subscription(SegmentationResult, topics.SEGMENTATION, lambda m: in_node.append(
-            (m.inference_ms, m.processing_ms)), QOS_FRAMES)
+        probe.create_subscription(SegmentationResult, topics.SEGMENTATION, lambda m: in_node.setdefault(
+            stamp_key(m.header.stamp), (m.inference_ms, m.processing_ms)), QOS_FRAMES)
         executor = MultiThreadedExecutor(num_threads=4, context=context)
         for node in nodes:
             executor.add_node(node)
@@ -329,12 +329,13 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
     lat = sorted((got[k] - t) * 1e3 for k, t in sent.items() if k in got)
     to_duplex = [(got_duplex[k] - t) * 1e3 for k, t in sent.items() if k in got_duplex]
     to_mask = [(got[k] - got_duplex[k]) * 1e3 for k in sent if k in got and k in got_duplex]
+    node_times = [in_node[k] for k in sent if k in in_node]  # the timed screens, not the warm-up ones
     return {"median_ms": statistics.median(lat) if lat else float("nan"),
             "p99_ms": lat[min(len(lat) - 1, int(0.99 * len(lat)))] if lat else float("nan"),
             "screen_to_duplex_ms": statistics.median(to_duplex) if to_duplex else float("nan"),
             "duplex_to_mask_ms": statistics.median(to_mask) if to_mask else float("nan"),
-            "node_inference_ms": statistics.median(r[0] for r in in_node[-len(sent):]) if in_node else float("nan"),
-            "node_processing_ms": statistics.median(r[1] for r in in_node[-len(sent):]) if in_node else float("nan"),
+            "node_inference_ms": statistics.median(t[0] for t in node_times) if node_times else float("nan"),
+            "node_processing_ms": statistics.median(t[1] for t in node_times) if node_times else float("nan"),
             "frames": len(sent), "masks": len(lat), "layout": layout}
 
 

@@ -72,7 +72,7 @@ class LocalSubscription:
         self._awaiting_dds_copy: deque[tuple[int, int]] = deque(maxlen=4 * self._depth)
         self._lock = threading.Lock()
         self._callback_lock = threading.Lock()  # one callback at a time, as in a mutually exclusive group
-        self._key = _key(node, topic)
+        self._key = (node.context, self.topic)
         self.subscription = node.create_subscription(msg_type, topic, self._on_serialized, qos, raw=True)
         with _REGISTRY_LOCK:
             _REGISTRY.setdefault(self._key, []).append(self)
@@ -81,8 +81,9 @@ class LocalSubscription:
         """False once the node was destroyed (it destroys its subscriptions) or its context shut down."""
         return self.node.context.ok() and self.subscription in self.node.subscriptions
 
-    def deliver(self, msg: Any) -> None:
-        """Called by a local publisher: queue ``msg`` (keep the newest ``depth``) for the node's executor."""
+    def deliver(self, msg: Any, dds_copy_follows: bool) -> None:
+        """Called by a local publisher: queue ``msg`` (keep the newest ``depth``) for the node's executor;
+        ``dds_copy_follows``: the publisher also sends it over DDS, so its copy is to be dropped."""
         executor = self.node.executor
         if executor is None:  # not spinning yet: nothing would run the callback
             return
@@ -91,7 +92,8 @@ class LocalSubscription:
                 self._pending.popleft()
                 self.local_dropped += 1
             self._pending.append(msg)
-            self._awaiting_dds_copy.append((msg.header.stamp.sec, msg.header.stamp.nanosec))
+            if dds_copy_follows:
+                self._awaiting_dds_copy.append((msg.header.stamp.sec, msg.header.stamp.nanosec))
         executor.create_task(self._run_pending)
 
     def _run_pending(self) -> None:
@@ -136,11 +138,12 @@ class LocalPublisher:
 
     def publish(self, msg: Any) -> None:
         local = _live_subscriptions(self._key)
-        for sub in local:
-            sub.deliver(msg)
-        self.local_deliveries += len(local)
         # every local subscription also holds a matched DDS reader: more readers means one outside
-        if self.publisher.get_subscription_count() > len(local):
+        outside = self.publisher.get_subscription_count() > len(local)
+        for sub in local:
+            sub.deliver(msg, dds_copy_follows=outside)
+        self.local_deliveries += len(local)
+        if outside:
             self.publisher.publish(msg)
             self.dds_publishes += 1
 
