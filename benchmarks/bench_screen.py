@@ -6,7 +6,9 @@ What is measured (from the run's report.json):
   median and p99;
 - the real-time factor: simulated sweep time / wall time of the whole graph run (start-up included).
 
-    python3 benchmarks/bench_screen.py [--length-mm 100] [--volunteer 0] [--single-process]   (standard library only)
+    python3 benchmarks/bench_screen.py [--length-mm 100] [--volunteer 0] [--single-process] [--backend NAME]
+
+(standard library only)
 """
 
 from __future__ import annotations
@@ -29,6 +31,8 @@ def run_screen(out: Path, args: argparse.Namespace) -> tuple[dict, float]:
         cmd.append("--single-process")
     if args.no_reid:
         cmd.append("--no-reid")
+    if args.backend:
+        cmd += ["--backend", args.backend]
     started = time.monotonic()
     result = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     wall = time.monotonic() - started
@@ -43,6 +47,7 @@ def main() -> int:
     parser.add_argument("--length-mm", type=float, default=100.0)
     parser.add_argument("--single-process", action="store_true")
     parser.add_argument("--no-reid", action="store_true")
+    parser.add_argument("--backend", default="", help="segmentation backend (default: the screening's default)")
     parser.add_argument("--out", type=Path, default=None, help="keep the run here (default: a temp dir)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="dopus-bench-screen-") as tmp:

@@ -45,7 +45,10 @@ from dopus_perception.models import build_model
 from dopus_perception.segmenter import Segmenter
 
 Frame = tuple[np.ndarray, np.ndarray]
-CPU_BACKENDS = ("eager_fp32", "eager_bf16", "autocast_bf16", "jit_bf16", "inductor_fp32", "inductor_bf16")
+CPU_BACKENDS = (
+    "eager_fp32", "eager_bf16", "autocast_bf16", "jit_bf16", "inductor_fp32", "inductor_bf16",
+    "openvino_fp32", "openvino_bf16",
+)
 PAPER_GPU_MS = 9.0
 
 
@@ -158,13 +161,25 @@ def dice(a: np.ndarray, b: np.ndarray) -> float:
     return 1.0 if total == 0 else 2.0 * int((a & b).sum()) / total
 
 
-def run_sequence(seg: Segmenter, frames: list[Frame], fps: float = 0.0) -> tuple[list[float], list[np.ndarray]]:
-    """Time ``seg.step`` per frame: back to back, or one frame every 1/``fps`` s (the CPU idles in between)."""
+def wait(seconds: float, spin: bool) -> None:
+    """Sleep (the CPU idles), or busy-wait (the CPU stays busy, as with a competing process)."""
+    if not spin:
+        time.sleep(seconds)
+        return
+    end = time.perf_counter() + seconds
+    while time.perf_counter() < end:
+        pass
+
+
+def run_sequence(seg: Segmenter, frames: list[Frame], fps: float = 0.0,
+                 spin: bool = False) -> tuple[list[float], list[np.ndarray]]:
+    """Time ``seg.step`` per frame: back to back, or one frame every 1/``fps`` s (the CPU idles in between,
+    or with ``spin`` busy-waits)."""
     seg.reset()
     times, masks = [], []
     for b, d in frames:
         if fps:
-            time.sleep(max(0.0, 1.0 / fps - (times[-1] / 1e3 if times else 0.0)))
+            wait(max(0.0, 1.0 / fps - (times[-1] / 1e3 if times else 0.0)), spin)
         start = time.perf_counter()
         out = seg.step(b, d)
         times.append((time.perf_counter() - start) * 1e3)
@@ -187,13 +202,13 @@ def build_segmenters(model: nn.Module, names: list[str], size: int) -> dict[str,
 
 
 def measure(built: dict[str, tuple[Segmenter, float]], frames: list[Frame], rounds: int,
-            fps: float = 0.0) -> dict[str, dict]:
+            fps: float = 0.0, spin: bool = False) -> dict[str, dict]:
     """Interleaved rounds over all backends; masks of the first round for the Dice."""
     times: dict[str, list[float]] = {n: [] for n in built}
     masks: dict[str, list[np.ndarray]] = {}
     for r in range(rounds):
         for name, (seg, _) in built.items():
-            t, m = run_sequence(seg, frames, fps)
+            t, m = run_sequence(seg, frames, fps, spin)
             times[name] += t[1:] if r == 0 else t  # the very first frame may still warm caches
             masks.setdefault(name, m)
     ref = masks.get("eager_fp32") or masks.get("cuda_fp32")
@@ -374,6 +389,12 @@ def print_table(results: dict[str, dict], baseline: str) -> None:
               f"{r['dice_vs_fp32']:>14.4f}{r['min_frame_dice']:>10.4f}{r['build_s']:>9.1f}")
 
 
+def pacing(args: argparse.Namespace) -> str:
+    if not args.pace_fps:
+        return ", back to back"
+    return f" at {args.pace_fps:g} fps ({'busy-waiting' if args.pace_spin else 'sleeping'} in between)"
+
+
 def parse_args() -> argparse.Namespace:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--model", default="dopusnet4")
@@ -384,6 +405,8 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--pace-fps", type=float, default=0.0,
                    help="feed frames at this rate, as the scanner does (default 0: back to back)")
+    p.add_argument("--pace-spin", action="store_true",
+                   help="with --pace-fps: busy-wait between frames, not sleep (is the slow-down the idle CPU?)")
     p.add_argument("--backends", nargs="*", default=None, help=f"default: {' '.join(CPU_BACKENDS)} (+ CUDA)")
     p.add_argument("--fit-steps", type=int, default=0)
     p.add_argument("--synthetic", action="store_true", help="synthetic frames even when dopus_sim is present")
@@ -416,9 +439,9 @@ def main() -> int:
         names += ["cuda_fp32", "cuda_fp16"]
     print(f"model {args.model}, {args.size}x{args.size}, {torch.get_num_threads()} threads, weights: {weights}; "
           f"frames: {source}, {len(frames)} per sequence x {args.rounds} rounds"
-          f"{f' at {args.pace_fps:g} fps' if args.pace_fps else ', back to back'}; {openmp_settings()}; load average "
+          f"{pacing(args)}; {openmp_settings()}; load average "
           f"{os.getloadavg()[0]:.1f}", flush=True)
-    results = measure(build_segmenters(model, names, args.size), frames, args.rounds, args.pace_fps)
+    results = measure(build_segmenters(model, names, args.size), frames, args.rounds, args.pace_fps, args.pace_spin)
     print_table(results, "eager_fp32")
     print(f"HSV split (1600x900 screen -> 2 x {args.size}^2): {hsv_split_ms():.2f} ms median")
     for name in ("cuda_fp32", "cuda_fp16"):

@@ -125,7 +125,7 @@ def test_unknown_or_unavailable_backend() -> None:
 def test_auto_picks_cuda_when_present_else_the_cpu_preference(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(torch.cuda, "is_available", lambda: True)
     assert inference.auto_backends("auto") == (inference.CUDA_DEFAULT,)
-    assert inference.auto_backends("cpu")[0] in ("inductor_bf16", "inductor_fp32")
+    assert inference.auto_backends("cpu")[0] in ("openvino_bf16", "openvino_fp32")
     monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
     assert inference.auto_backends("auto") == inference.auto_backends("cpu")
 
@@ -135,6 +135,38 @@ def test_auto_falls_back_when_a_backend_fails(monkeypatch: pytest.MonkeyPatch) -
     monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
     runner = inference.make_runner(small_model(), "auto", SIZE, "auto")
     assert runner.name == "eager_fp32"
+
+
+def test_auto_leaves_openvino_out_when_it_is_not_installed(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(inference, "openvino_available", lambda: False)
+    assert inference.auto_backends("cpu") and all("openvino" not in n for n in inference.auto_backends("cpu"))
+    with pytest.raises(BackendError, match="needs the openvino package"):
+        InferenceRunner(small_model(), "openvino_fp32", SIZE)
+
+
+@pytest.mark.parametrize("name", ["openvino_fp32", "openvino_bf16"])
+def test_openvino_backend_carries_the_state_and_agrees_with_eager(seg: Segmenter, name: str) -> None:
+    """The model converted once with static shapes; state fed back frame to frame, reset, threads as torch's."""
+    if "bf16" in name and not bf16_supported():
+        pytest.skip("CPU without native bf16")
+    fast = Segmenter(small_model(), device="cpu", backend=name, input_size=SIZE)
+    assert fast.runner._fn.compiled.get_property("INFERENCE_NUM_THREADS") == torch.get_num_threads()
+    seg.reset()
+    for i in range(4):
+        if i == 3:
+            seg.reset()
+            fast.reset()
+        ref, out = seg.step(*frame(30 + i)), fast.step(*frame(30 + i))
+        assert out.mask.dtype == np.uint8 and out.prob.dtype == np.float32 and out.mask.shape == SIZE
+        np.testing.assert_allclose(out.prob, ref.prob, atol=1e-4 if name.endswith("fp32") else 0.03)
+        np.testing.assert_array_equal(out.mask, np.where(out.prob > 0.5, 255, 0))
+
+
+def test_openvino_backend_runs_a_model_without_state() -> None:
+    model = small_model("unet_bd")
+    ref = Segmenter(model, device="cpu", backend="eager_fp32", input_size=SIZE).step(*frame(40))
+    out = Segmenter(model, device="cpu", backend="openvino_fp32", input_size=SIZE).step(*frame(40))
+    np.testing.assert_allclose(out.prob, ref.prob, atol=1e-4)
 
 
 def test_batchnorm_folding_is_exact() -> None:

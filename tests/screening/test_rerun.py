@@ -21,7 +21,7 @@ from std_msgs.msg import Header
 
 from dopus_common import topics
 from dopus_common.ros import array_to_image, arrays_to_pose, sec_to_stamp
-from dopus_control.screening.graph import perception_nodes
+from dopus_control.screening.graph import default_backend, perception_nodes
 from dopus_control.screening.rerun import RERUN_INPUTS, RerunError, rerun_options
 from dopus_mapping import cli
 from dopus_mapping.recording import McapSink, MessageDefinitions
@@ -140,6 +140,18 @@ def test_perception_nodes_size_the_duplex_frames_for_the_model():
     assert seg.parameters == {"checkpoint": "new.pt", "backend": "eager_fp32", "frame_height": 64, "frame_width": 96}
     hsv, seg, _ = perception_nodes("", "auto")
     assert "output_width" not in hsv.parameters and "frame_width" not in seg.parameters
+
+
+def test_the_screening_backend_is_openvino_when_installed_else_torchscript(monkeypatch):
+    from dopus_perception import inference
+
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    bf16 = inference.bf16_supported()
+    assert default_backend() == ("openvino_bf16" if bf16 else "openvino_fp32")
+    monkeypatch.setattr(inference, "openvino_available", lambda: False)
+    assert default_backend() == ("jit_bf16" if bf16 else "eager_fp32")
+    _, seg, _ = perception_nodes("", "")
+    assert seg.parameters["backend"] == default_backend()
 
 
 def test_rerun_perception_writes_a_new_report_from_the_new_model(recording, tmp_path, ros_domain_id, capsys):

@@ -2,10 +2,11 @@
 
 A backend wraps a registry model in a :class:`Pipeline` — uint8 duplex frame in; normalisation
 ``x / 127.5 - 1`` (= ``(x / 255 - 0.5) / 0.5``), the network, sigmoid and 0.5 threshold inside — and
-runs it eagerly, traced-and-frozen (TorchScript), or compiled with Inductor. All CPU backends use
+runs it eagerly, traced-and-frozen (TorchScript), compiled with Inductor, or converted to an OpenVINO
+model (the whole pipeline as one graph, run by OpenVINO's CPU plugin). The torch CPU backends use
 channels_last. Measured on the 2-core AMX CPU here (``benchmarks/bench_segmentation.py``), the order of
-speed is ``inductor_bf16`` < ``jit_bf16`` < ``eager_bf16`` < ``inductor_fp32`` < ``eager_fp32``;
-see docs/perception/README.md for the figures and the mask agreement with fp32.
+speed is ``openvino_bf16`` < ``inductor_bf16`` < ``jit_bf16`` < ``eager_bf16`` < ``inductor_fp32`` <
+``eager_fp32``; see docs/perception/README.md for the figures and the mask agreement with fp32.
 
 The recurrent state is a flat tuple of fp32 channels_last tensors for every backend (the ConvGRU blends
 in the state's dtype while its convolutions run in the weights' dtype); the pipeline returns it
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import contextlib
 import copy
+import importlib.util
 import logging
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -40,7 +42,7 @@ class BackendSpec:
     name: str
     device: str  # "cpu" or "cuda"
     dtype: torch.dtype  # weights and activations (autocast: activations only)
-    mode: str  # "eager", "jit" (trace + freeze) or "inductor" (torch.compile, freezing)
+    mode: str  # "eager", "jit" (trace + freeze), "inductor" (torch.compile, freezing) or "openvino"
     autocast: bool = False
     description: str = ""
 
@@ -55,12 +57,15 @@ BACKENDS: dict[str, BackendSpec] = {
         BackendSpec("jit_bf16", "cpu", torch.bfloat16, "jit", description="bf16, TorchScript trace + freeze"),
         BackendSpec("inductor_fp32", "cpu", torch.float32, "inductor", description="fp32, torch.compile (freezing)"),
         BackendSpec("inductor_bf16", "cpu", torch.bfloat16, "inductor", description="bf16, torch.compile (freezing)"),
+        BackendSpec("openvino_bf16", "cpu", torch.bfloat16, "openvino",
+                    description="OpenVINO CPU plugin, bf16 inference precision (AMX)"),
+        BackendSpec("openvino_fp32", "cpu", torch.float32, "openvino", description="OpenVINO CPU plugin, fp32"),
         BackendSpec("cuda_fp32", "cuda", torch.float32, "eager", description="CUDA fp32 eager"),
         BackendSpec("cuda_fp16", "cuda", torch.float16, "eager", autocast=True, description="CUDA fp16 autocast"),
     )
 }
-CPU_PREFERENCE = ("inductor_bf16", "jit_bf16", "eager_fp32")  # "auto" on CPU tries these in order
-CPU_PREFERENCE_NO_BF16 = ("inductor_fp32", "eager_fp32")
+CPU_PREFERENCE = ("openvino_bf16", "inductor_bf16", "jit_bf16", "eager_fp32")  # "auto" on CPU tries these in order
+CPU_PREFERENCE_NO_BF16 = ("openvino_fp32", "inductor_fp32", "eager_fp32")
 CUDA_DEFAULT = "cuda_fp32"
 
 
@@ -76,7 +81,13 @@ def auto_backends(device: str = "auto") -> tuple[str, ...]:
     """Backends to try, best first, for ``device`` ("auto" = CUDA when present, else CPU)."""
     if device == "cuda" or (device == "auto" and torch.cuda.is_available()):
         return (CUDA_DEFAULT,)
-    return CPU_PREFERENCE if bf16_supported() else CPU_PREFERENCE_NO_BF16
+    names = CPU_PREFERENCE if bf16_supported() else CPU_PREFERENCE_NO_BF16
+    return tuple(n for n in names if BACKENDS[n].mode != "openvino" or openvino_available())
+
+
+def openvino_available() -> bool:
+    """Whether the OpenVINO runtime is installed (a pinned requirement; optional for the package)."""
+    return importlib.util.find_spec("openvino") is not None
 
 
 def fold_batchnorm(model: nn.Module) -> nn.Module:
@@ -110,6 +121,40 @@ class Pipeline(nn.Module):
         return (prob, mask, *states)
 
 
+class OpenVinoFunction:
+    """A pipeline converted to an OpenVINO model with static shapes and compiled for the CPU plugin.
+
+    Called like the pipeline (torch tensors in and out). The plugin runs as many threads as torch is set
+    to (``torch.get_num_threads()``, the node's ``num_threads``), one stream, latency first, and is not
+    pinned to cores: on a machine shared with the rest of the graph the scheduler may move it off a
+    busy core. Outputs are copied out of the request's buffers, so that a state fed back in next frame
+    is never overwritten while it is read.
+    """
+
+    def __init__(self, pipeline: nn.Module, example: tuple[torch.Tensor, ...], dtype: torch.dtype) -> None:
+        import openvino as ov
+
+        contiguous = tuple(t.contiguous() for t in example)
+        with torch.no_grad():
+            model = ov.convert_model(pipeline, example_input=contiguous)
+        model.reshape({port: ov.PartialShape(list(t.shape)) for port, t in zip(model.inputs, contiguous, strict=True)})
+        config = {
+            "INFERENCE_PRECISION_HINT": "bf16" if dtype == torch.bfloat16 else "f32",
+            "INFERENCE_NUM_THREADS": torch.get_num_threads(),
+            "NUM_STREAMS": 1,
+            "PERFORMANCE_HINT": "LATENCY",
+            "ENABLE_CPU_PINNING": False,
+        }
+        self.compiled = ov.Core().compile_model(model, "CPU", config)
+        self._request = self.compiled.create_infer_request()
+
+    def __call__(self, *inputs: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        arrays = [np.ascontiguousarray(t.numpy()) for t in inputs]
+        self._request.infer(arrays, share_inputs=True)
+        return tuple(torch.from_numpy(self._request.get_output_tensor(i).data.copy())
+                     for i in range(len(self.compiled.outputs)))
+
+
 class InferenceRunner:
     """A model prepared for one backend at one input size; call it once per frame."""
 
@@ -123,7 +168,8 @@ class InferenceRunner:
         self.model_name = getattr(model, "model_name", type(model).__name__)
         self.recurrent = bool(model.recurrent)
         model = self._prepare(model)
-        self._pipeline = Pipeline(model, torch.float32 if self.spec.autocast else self.spec.dtype).eval()
+        pipeline_dtype = torch.float32 if self.spec.autocast or self.spec.mode == "openvino" else self.spec.dtype
+        self._pipeline = Pipeline(model, pipeline_dtype).eval()
         example = torch.zeros(1, 2, *self.input_size, dtype=torch.uint8, device=self.device)
         state = model.init_state(example.float()) if self.recurrent else None
         # fp32 state for every backend: see models.convgru (the blend is not rounded to bf16 each frame)
@@ -138,8 +184,11 @@ class InferenceRunner:
         return self.spec.name
 
     def _prepare(self, model: nn.Module) -> nn.Module:
-        """A private copy: BN folded in fp32, then cast to the backend's weight dtype, channels_last."""
-        weights_dtype = torch.float32 if self.spec.autocast else self.spec.dtype
+        """A private copy: BN folded in fp32, then cast to the backend's weight dtype, channels_last.
+
+        OpenVINO takes the fp32 network and lowers the precision itself (its inference precision hint).
+        """
+        weights_dtype = torch.float32 if self.spec.autocast or self.spec.mode == "openvino" else self.spec.dtype
         model = fold_batchnorm(copy.deepcopy(model).float().eval())
         return model.to(self.device, weights_dtype, memory_format=CL)
 
@@ -148,6 +197,8 @@ class InferenceRunner:
             raise BackendError(f"backend {self.spec.name} needs CUDA, which is not available")
         if self.spec.device == "cpu" and self.spec.dtype == torch.bfloat16 and not bf16_supported():
             raise BackendError(f"backend {self.spec.name} needs a CPU with native bf16 (AVX-512 BF16 / AMX)")
+        if self.spec.mode == "openvino" and not openvino_available():
+            raise BackendError(f"backend {self.spec.name} needs the openvino package (pip install openvino)")
 
     def _build(self, example: torch.Tensor) -> Callable[..., tuple[torch.Tensor, ...]]:
         mode = self.spec.mode
@@ -157,6 +208,11 @@ class InferenceRunner:
             with torch.no_grad():
                 traced = torch.jit.trace(self._pipeline, (example, *self._zero_state), check_trace=False)
                 return torch.jit.freeze(traced)
+        if mode == "openvino":
+            try:
+                return OpenVinoFunction(self._pipeline, (example, *self._zero_state), self.spec.dtype)
+            except Exception as exc:  # the converter and the plugin fail in many ways
+                raise BackendError(f"backend {self.spec.name} failed to build: {type(exc).__name__}: {exc}") from exc
         return torch.compile(self._pipeline, dynamic=False, fullgraph=True)
 
     def _warm_up(self, example: torch.Tensor, steps: int = 3) -> None:

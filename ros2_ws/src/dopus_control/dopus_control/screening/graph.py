@@ -41,13 +41,15 @@ SCANNER_GROUP = "scanner"  # frame grabber + HSV split in one process: a screen 
 
 
 def default_backend() -> str:
-    """The fastest inference backend that starts in seconds here (no torch.compile)."""
+    """The fastest inference backend that starts in seconds here (OpenVINO: 3-4 s; no torch.compile)."""
     import torch
 
-    from dopus_perception.inference import CUDA_DEFAULT, bf16_supported
+    from dopus_perception.inference import CUDA_DEFAULT, bf16_supported, openvino_available
 
     if torch.cuda.is_available():
         return CUDA_DEFAULT
+    if openvino_available():
+        return "openvino_bf16" if bf16_supported() else "openvino_fp32"
     return "jit_bf16" if bf16_supported() else "eager_fp32"
 
 

@@ -19,8 +19,9 @@ The hook :func:`rerun_perception` (registered in ``dopus_mapping.cli.RERUN_HOOKS
 
 Volunteer and re-identification flag come from the original ``report.json`` beside FILE when there
 is one (``--volunteer`` / ``--reid`` / ``--no-reid`` override it), else default to 0 and on.
-``--backend`` defaults to ``jit_bf16`` where the CPU has native bf16, else ``eager_fp32`` (CUDA:
-``cuda_fp32``): never ``auto``, whose torch.compile start takes minutes on a small machine.
+``--backend`` defaults to ``screening.graph.default_backend()``: ``openvino_bf16`` (``openvino_fp32``
+without native bf16; ``jit_bf16`` / ``eager_fp32`` without OpenVINO; CUDA: ``cuda_fp32``), never ``auto``,
+which may fall back to a torch.compile start of minutes on a small machine.
 """
 
 from __future__ import annotations
