@@ -53,8 +53,9 @@ class SegmentationNodeConfig:
     checkpoint: str = param("", "checkpoint file (empty: the package's weights/dopusnet4.pt)")
     device: str = param("auto", "where the model runs", choices=["auto", "cpu", "cuda"])
     backend: str = param("auto", "inference backend (auto: fastest that builds)", choices=["auto", *BACKENDS])
-    num_threads: int = param(1, "torch intra-op CPU threads (0: torch default, one per core); 1 leaves the other "
-                             "cores to the graph and waits on no OpenMP team (docs/perception/README.md)", lo=0, hi=256)
+    num_threads: int = param(1, "CPU inference threads, torch's and OpenVINO's (0: torch default, one per core); 1 "
+                             "leaves the other cores to the graph and waits on no OpenMP team (docs/perception)",
+                             lo=0, hi=256)
     frame_width: int = param(320, "width of the duplex frames (the HSV split's output); 0 = the model's input",
                              lo=0, hi=4096)
     frame_height: int = param(320, "height of the duplex frames; 0 = the model's input", lo=0, hi=4096)
