@@ -162,6 +162,13 @@ def test_openvino_backend_carries_the_state_and_agrees_with_eager(seg: Segmenter
         np.testing.assert_array_equal(out.mask, np.where(out.prob > 0.5, 255, 0))
 
 
+def test_openvino_conversion_sends_no_usage_telemetry(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The converter's telemetry writes its client id and counters under ~/intel before it sends anything."""
+    monkeypatch.setenv("HOME", str(tmp_path))
+    InferenceRunner(small_model(), "openvino_fp32", SIZE)
+    assert not (tmp_path / "intel").exists()
+
+
 def test_openvino_backend_runs_a_model_without_state() -> None:
     model = small_model("unet_bd")
     ref = Segmenter(model, device="cpu", backend="eager_fp32", input_size=SIZE).step(*frame(40))

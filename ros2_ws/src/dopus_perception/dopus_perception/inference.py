@@ -19,6 +19,7 @@ import contextlib
 import copy
 import importlib.util
 import logging
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -121,6 +122,20 @@ class Pipeline(nn.Module):
         return (prob, mask, *states)
 
 
+def import_openvino():  # noqa: ANN201 (the module's type is openvino's)
+    """``openvino``, with its converter's usage telemetry left out.
+
+    ``convert_model`` reports usage to Google Analytics unless a consent file says no (opt-out, not opt-in);
+    a screening tool should not. When ``openvino_telemetry`` cannot be imported the converter uses its own
+    no-op stub, so the module is marked as absent in ``sys.modules`` — for this process only, and only if
+    nothing imported it before.
+    """
+    sys.modules.setdefault("openvino_telemetry", None)
+    import openvino
+
+    return openvino
+
+
 class OpenVinoFunction:
     """A pipeline converted to an OpenVINO model with static shapes and compiled for the CPU plugin.
 
@@ -132,7 +147,7 @@ class OpenVinoFunction:
     """
 
     def __init__(self, pipeline: nn.Module, example: tuple[torch.Tensor, ...], dtype: torch.dtype) -> None:
-        import openvino as ov
+        ov = import_openvino()
 
         contiguous = tuple(t.contiguous() for t in example)
         with torch.no_grad():
