@@ -20,6 +20,7 @@ import copy
 import importlib.util
 import logging
 import sys
+import types
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -46,6 +47,11 @@ class BackendSpec:
     mode: str  # "eager", "jit" (trace + freeze), "inductor" (torch.compile, freezing) or "openvino"
     autocast: bool = False
     description: str = ""
+
+    @property
+    def weights_dtype(self) -> torch.dtype:
+        """The dtype of the torch weights: fp32 where autocast or OpenVINO lower the precision themselves."""
+        return torch.float32 if self.autocast or self.mode == "openvino" else self.dtype
 
 
 BACKENDS: dict[str, BackendSpec] = {
@@ -122,7 +128,7 @@ class Pipeline(nn.Module):
         return (prob, mask, *states)
 
 
-def import_openvino():  # noqa: ANN201 (the module's type is openvino's)
+def import_openvino() -> types.ModuleType:
     """``openvino``, with its converter's usage telemetry left out.
 
     ``convert_model`` reports usage to Google Analytics unless a consent file says no (opt-out, not opt-in);
@@ -183,8 +189,7 @@ class InferenceRunner:
         self.model_name = getattr(model, "model_name", type(model).__name__)
         self.recurrent = bool(model.recurrent)
         model = self._prepare(model)
-        pipeline_dtype = torch.float32 if self.spec.autocast or self.spec.mode == "openvino" else self.spec.dtype
-        self._pipeline = Pipeline(model, pipeline_dtype).eval()
+        self._pipeline = Pipeline(model, self.spec.weights_dtype).eval()
         example = torch.zeros(1, 2, *self.input_size, dtype=torch.uint8, device=self.device)
         state = model.init_state(example.float()) if self.recurrent else None
         # fp32 state for every backend: see models.convgru (the blend is not rounded to bf16 each frame)
@@ -199,13 +204,9 @@ class InferenceRunner:
         return self.spec.name
 
     def _prepare(self, model: nn.Module) -> nn.Module:
-        """A private copy: BN folded in fp32, then cast to the backend's weight dtype, channels_last.
-
-        OpenVINO takes the fp32 network and lowers the precision itself (its inference precision hint).
-        """
-        weights_dtype = torch.float32 if self.spec.autocast or self.spec.mode == "openvino" else self.spec.dtype
+        """A private copy: BN folded in fp32, then cast to the backend's weight dtype, channels_last."""
         model = fold_batchnorm(copy.deepcopy(model).float().eval())
-        return model.to(self.device, weights_dtype, memory_format=CL)
+        return model.to(self.device, self.spec.weights_dtype, memory_format=CL)
 
     def _check_supported(self) -> None:
         if self.spec.device == "cuda" and not torch.cuda.is_available():
