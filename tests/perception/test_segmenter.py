@@ -125,7 +125,9 @@ def test_unknown_or_unavailable_backend() -> None:
 def test_auto_picks_cuda_when_present_else_the_cpu_preference(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(torch.cuda, "is_available", lambda: True)
     assert inference.auto_backends("auto") == (inference.CUDA_DEFAULT,)
-    assert inference.auto_backends("cpu")[0] in ("openvino_bf16", "openvino_fp32")
+    runtime = "openvino" if inference.openvino_available() else "inductor"
+    fastest = (f"{runtime}_bf16", f"{runtime}_fp32")
+    assert inference.auto_backends("cpu")[0] in fastest
     monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
     assert inference.auto_backends("auto") == inference.auto_backends("cpu")
 
