@@ -35,6 +35,15 @@ def frame(seed: int) -> tuple[np.ndarray, np.ndarray]:
     return (rng.integers(0, 256, SIZE, dtype=np.uint8), rng.integers(0, 256, SIZE, dtype=np.uint8))
 
 
+def paired_steps(ref: Segmenter, fast: Segmenter, first_seed: int, frames: int, reset_at: int):
+    """(reference output, backend output) per frame of one sequence, both reset at the start and at ``reset_at``."""
+    for i in range(frames):
+        if i in (0, reset_at):
+            ref.reset()
+            fast.reset()
+        yield ref.step(*frame(first_seed + i)), fast.step(*frame(first_seed + i))
+
+
 @pytest.fixture(scope="module")
 def seg() -> Segmenter:
     return Segmenter(small_model(), device="cpu", backend="eager_fp32", input_size=SIZE)
@@ -153,12 +162,7 @@ def test_openvino_backend_carries_the_state_and_agrees_with_eager(seg: Segmenter
         pytest.skip("CPU without native bf16")
     fast = Segmenter(small_model(), device="cpu", backend=name, input_size=SIZE)
     assert fast.runner._fn.compiled.get_property("INFERENCE_NUM_THREADS") == torch.get_num_threads()
-    seg.reset()
-    for i in range(4):
-        if i == 3:
-            seg.reset()
-            fast.reset()
-        ref, out = seg.step(*frame(30 + i)), fast.step(*frame(30 + i))
+    for ref, out in paired_steps(seg, fast, first_seed=30, frames=4, reset_at=3):
         assert out.mask.dtype == np.uint8 and out.prob.dtype == np.float32 and out.mask.shape == SIZE
         np.testing.assert_allclose(out.prob, ref.prob, atol=1e-4 if name.endswith("fp32") else 0.03)
         np.testing.assert_array_equal(out.mask, np.where(out.prob > 0.5, 255, 0))
@@ -204,12 +208,7 @@ def test_inductor_backend_compiles_once_and_agrees(seg: Segmenter, monkeypatch: 
     name = "inductor_bf16" if bf16_supported() else "inductor_fp32"
     fast = Segmenter(small_model(), device="cpu", backend=name, input_size=SIZE)
     monkeypatch.setattr(torch._dynamo.config, "error_on_recompile", True)
-    seg.reset()
-    for i in range(3):
-        if i == 2:
-            seg.reset()
-            fast.reset()
-        ref, out = seg.step(*frame(20 + i)), fast.step(*frame(20 + i))
+    for ref, out in paired_steps(seg, fast, first_seed=20, frames=3, reset_at=2):
         np.testing.assert_allclose(out.prob, ref.prob, atol=0.03)
 
 

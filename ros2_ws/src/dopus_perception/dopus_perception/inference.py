@@ -196,8 +196,11 @@ class InferenceRunner:
         self._zero_state: tuple[torch.Tensor, ...] = (
             tuple(s.float().contiguous(memory_format=CL) for s in state) if state is not None else ()
         )
-        self._fn = self._build(example)
-        self._warm_up(example)
+        try:  # converters and compilers fail in many ways (no C++ compiler, unsupported op ...)
+            self._fn = self._build(example)
+            self._warm_up(example)
+        except Exception as exc:
+            raise BackendError(f"backend {self.spec.name} failed to build: {type(exc).__name__}: {exc}") from exc
 
     @property
     def name(self) -> str:
@@ -225,10 +228,7 @@ class InferenceRunner:
                 traced = torch.jit.trace(self._pipeline, (example, *self._zero_state), check_trace=False)
                 return torch.jit.freeze(traced)
         if mode == "openvino":
-            try:
-                return OpenVinoFunction(self._pipeline, (example, *self._zero_state), self.spec.dtype)
-            except Exception as exc:  # the converter and the plugin fail in many ways
-                raise BackendError(f"backend {self.spec.name} failed to build: {type(exc).__name__}: {exc}") from exc
+            return OpenVinoFunction(self._pipeline, (example, *self._zero_state), self.spec.dtype)
         return torch.compile(self._pipeline, dynamic=False, fullgraph=True)
 
     def _warm_up(self, example: torch.Tensor, steps: int = 3) -> None:
@@ -238,13 +238,10 @@ class InferenceRunner:
         pre-packed oneDNN kernels) must be on in the global config then — ``torch.compile(options=
         {"freezing": True})`` does not reach that pass.
         """
-        try:
-            state = self.init_state()
-            with self._compile_context():
-                for _ in range(steps):
-                    _, _, state = self.run(example, state)
-        except Exception as exc:  # compilers fail in many ways (no C++ compiler, unsupported op ...)
-            raise BackendError(f"backend {self.spec.name} failed to build: {type(exc).__name__}: {exc}") from exc
+        state = self.init_state()
+        with self._compile_context():
+            for _ in range(steps):
+                _, _, state = self.run(example, state)
 
     def _compile_context(self) -> contextlib.AbstractContextManager:
         if self.spec.mode != "inductor":

@@ -41,16 +41,11 @@ SCANNER_GROUP = "scanner"  # frame grabber + HSV split in one process: a screen 
 
 
 def default_backend() -> str:
-    """The fastest inference backend that starts in seconds here (OpenVINO: 3-4 s; no torch.compile)."""
-    import torch
+    """The fastest inference backend that starts in seconds here: the first of ``backend=auto``'s choices
+    that is not torch.compile (OpenVINO builds in 3-4 s, Inductor in up to minutes on a small machine)."""
+    from dopus_perception.inference import BACKENDS, auto_backends
 
-    from dopus_perception.inference import CUDA_DEFAULT, bf16_supported, openvino_available
-
-    if torch.cuda.is_available():
-        return CUDA_DEFAULT
-    if openvino_available():
-        return "openvino_bf16" if bf16_supported() else "openvino_fp32"
-    return "jit_bf16" if bf16_supported() else "eager_fp32"
+    return next(name for name in auto_backends() if BACKENDS[name].mode != "inductor")
 
 
 def perception_nodes(checkpoint: str, backend: str, frame_size: tuple[int, int] | None = None,
