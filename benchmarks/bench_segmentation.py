@@ -272,7 +272,6 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
     import threading
 
     import rclpy
-    from rclpy.executors import MultiThreadedExecutor
     from rclpy.node import Node
     from rclpy.parameter import Parameter
     from sensor_msgs.msg import Image
@@ -280,7 +279,7 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
 
     from dopus_common import topics
     from dopus_common.launch import ProcessLauncher, node_spec
-    from dopus_common.ros import QOS_FRAMES, array_to_image, sec_to_stamp, stamp_key
+    from dopus_common.ros import QOS_FRAMES, array_to_image, executors_for, sec_to_stamp, stamp_key
     from dopus_common.ros.intraprocess import LocalPublisher
     from dopus_msgs.msg import DuplexFrame, SegmentationResult
     from dopus_perception.checkpoint import save_checkpoint
@@ -297,6 +296,7 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
         context = rclpy.Context()
         rclpy.init(context=context, domain_id=domain)
         probe = Node("bench_probe", context=context)
+        probe.SINGLE_THREADED_EXECUTOR = True  # its callbacks only note arrival times
         nodes, children = [probe], []
         if layout != "processes":
             nodes.append(HsvSplitNode(context=context))
@@ -319,10 +319,9 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
             stamp_key(m.header.stamp), time.perf_counter()), QOS_FRAMES)
         probe.create_subscription(SegmentationResult, topics.SEGMENTATION, lambda m: in_node.setdefault(
             stamp_key(m.header.stamp), (m.inference_ms, m.processing_ms)), QOS_FRAMES)
-        executor = MultiThreadedExecutor(num_threads=4, context=context)
-        for node in nodes:
-            executor.add_node(node)
-        threading.Thread(target=executor.spin, daemon=True).start()
+        executors = executors_for(nodes)  # as the scanner process runs them
+        for executor in executors:
+            threading.Thread(target=executor.spin, daemon=True).start()
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline and not (pub.get_subscription_count() and probe.count_publishers(topics.MASK)
                                                    and probe.count_subscribers(topics.DUPLEX)):
@@ -337,7 +336,8 @@ def graph_latency(model: nn.Module, backend: str, screens: list[np.ndarray], fps
             pub.publish(img)
         time.sleep(1.0)
         launcher.stop_all()
-        executor.shutdown()
+        for executor in executors:
+            executor.shutdown()
         for node in nodes:
             node.destroy_node()
         context.try_shutdown()

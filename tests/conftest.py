@@ -14,10 +14,10 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 os.environ.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
 
 import rclpy  # noqa: E402
-from rclpy.executors import MultiThreadedExecutor  # noqa: E402
+from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 
-import dopus_common.ros  # noqa: E402,F401  (preloads dopus_msgs typesupport)
+from dopus_common.ros import wants_single_thread  # noqa: E402  (the import preloads dopus_msgs typesupport)
 
 _domains = itertools.count()
 
@@ -53,18 +53,27 @@ def executor(ros_context):
 
 @pytest.fixture
 def make_node(ros_context, executor):
-    """``make_node(NodeClass, **params)`` builds a node in the test's context and adds it to the executor."""
-    nodes = []
+    """``make_node(NodeClass, **params)`` builds a node in the test's context and spins it as production does
+    (``dopus_common.ros.executors_for``): on a SingleThreadedExecutor of its own when its class asks for one,
+    else on the test's ``executor``."""
+    nodes, own_executors = [], []
 
     def _make(node_cls, **params):
         overrides = [Parameter(name, value=value) for name, value in params.items()]
         node = node_cls(context=ros_context, parameter_overrides=overrides)
-        executor.add_node(node)
+        if wants_single_thread(node):
+            own = SingleThreadedExecutor(context=ros_context)
+            own.add_node(node)
+            threading.Thread(target=own.spin, daemon=True).start()
+            own_executors.append(own)
+        else:
+            executor.add_node(node)
         nodes.append(node)
         return node
 
     yield _make
-    executor.shutdown(timeout_sec=5.0)  # first, so that the spin thread never waits on a destroyed node
+    for ex in [*own_executors, executor]:  # first, so that no spin thread waits on a destroyed node
+        ex.shutdown(timeout_sec=5.0)
     for node in nodes:
         node.destroy_node()
 

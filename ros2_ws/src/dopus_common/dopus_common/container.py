@@ -1,7 +1,7 @@
 """A process that hosts the nodes of one launcher group: ``python -m dopus_common.container GROUP.json``.
 
 The file is written by :class:`dopus_common.launch.ProcessLauncher`: ``use_sim_time`` and the group's node
-specs. The nodes share one MultiThreadedExecutor, as in ``./dopus launch --single-process``; the ROS
+specs. The nodes run as in ``./dopus launch --single-process`` (each on the executor it asks for); the ROS
 domain comes from ``ROS_DOMAIN_ID``. Exits 0 when the graph is shut down (Ctrl-C, SIGTERM, a node ending
 it), non-zero when a node fails.
 """

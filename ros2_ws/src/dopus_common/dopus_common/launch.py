@@ -249,26 +249,23 @@ class ProcessLauncher:
 
 
 def run_single_process(specs: list[NodeSpec], use_sim_time: bool, domain_id: int | None) -> int:
-    """All nodes in this process on one MultiThreadedExecutor."""
+    """All nodes in this process, each on the executor it asks for (``dopus_common.ros.spin_nodes``)."""
     import rclpy
-    from rclpy.executors import MultiThreadedExecutor
 
-    from dopus_common.ros import spin_until_shutdown  # (also preloads the dopus_msgs typesupport)
+    from dopus_common.ros import spin_nodes  # (also preloads the dopus_msgs typesupport)
 
     with tempfile.TemporaryDirectory(prefix="dopus-launch-") as tmp:
         rclpy.init(domain_id=domain_id)
         nodes = []
         try:
-            executor = MultiThreadedExecutor()
             # every import first: a node that starts a thread (the robot) must not compete for the GIL
             # with the imports of the others (torch)
             node_classes = [importlib.import_module(spec.module).NODE for spec in specs]
             for spec, node_cls in zip(specs, node_classes, strict=True):
                 node = node_cls(cli_args=ros_args(spec, use_sim_time, Path(tmp)))
                 nodes.append(node)
-                executor.add_node(node)
                 print(f"[launch] started {spec.name} in-process", flush=True)
-            spin_until_shutdown(executor)
+            spin_nodes(nodes)
             print("[launch] graph shut down; stopping all nodes", flush=True)
         finally:
             for node in nodes:

@@ -13,6 +13,9 @@ Nodes stay thin by using only these helpers:
 - ``stamp_to_sec(stamp)``, ``sec_to_stamp(t)``, ``stamp_key(stamp) -> int`` (nanoseconds, for matching).
 - ``run_node(factory, args=None) -> int``: init, spin, clean shutdown on Ctrl-C/SIGTERM, config errors
   reported in one line; use as each node module's ``main``.
+- ``executors_for(nodes)`` / ``spin_nodes(nodes)``: each node on the executor it asks for (a class with
+  ``SINGLE_THREADED_EXECUTOR = True`` gets a SingleThreadedExecutor of its own), for processes that host
+  several nodes.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ import ctypes
 import dataclasses
 import importlib.util
 import sys
+import threading
 from collections import Counter
 from collections.abc import Callable, Iterable
 from pathlib import Path
@@ -33,7 +37,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Pose
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.context import Context
-from rclpy.executors import Executor, ExternalShutdownException, MultiThreadedExecutor
+from rclpy.executors import Executor, ExternalShutdownException, MultiThreadedExecutor, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.utilities import get_default_context
@@ -283,6 +287,64 @@ def spin_until_shutdown(executor: Executor, context: Context | None = None) -> N
             raise
 
 
+def wants_single_thread(node: Node) -> bool:
+    """Whether ``node`` runs on a SingleThreadedExecutor of its own (class attribute
+    ``SINGLE_THREADED_EXECUTOR = True``): nodes whose callbacks are short and never wait on one another.
+
+    A MultiThreadedExecutor hands every ready callback from its waiting thread to a pool thread; on this
+    2-core VM that hand-off costs ~1 ms per message, paid again at every node on the way from a screen to a
+    mask (``benchmarks/bench_segmentation.py --graph``: 27 ms -> 19 ms screen to mask).
+    """
+    return bool(getattr(node, "SINGLE_THREADED_EXECUTOR", False))
+
+
+def executors_for(nodes: Iterable[Node]) -> list[Executor]:
+    """Executors for the nodes of one process, each node added to its own: a SingleThreadedExecutor per
+    node that asks for one (:func:`wants_single_thread`), one MultiThreadedExecutor for all the others —
+    like rclcpp's isolated component container, where no node's callbacks wait behind another's."""
+    executors: list[Executor] = []
+    shared: MultiThreadedExecutor | None = None
+    for node in nodes:
+        if wants_single_thread(node):
+            executor = SingleThreadedExecutor(context=node.context)
+            executors.append(executor)
+        else:
+            if shared is None:
+                shared = MultiThreadedExecutor(context=node.context)
+                executors.append(shared)
+            executor = shared
+        executor.add_node(node)
+    return executors
+
+
+def spin_nodes(nodes: list[Node], context: Context | None = None) -> None:
+    """Spin ``nodes`` on :func:`executors_for` until the context ends; this thread spins the first executor,
+    a thread each the others. A callback that raises in any of them shuts the context down (the whole
+    process stops, as with one executor) and is re-raised here."""
+    executors = executors_for(nodes)
+    failures: list[BaseException] = []
+
+    def spin_or_stop(executor: Executor) -> None:
+        try:
+            spin_until_shutdown(executor, context)
+        except BaseException as exc:  # noqa: BLE001 - handed to the main thread
+            failures.append(exc)
+            (context or get_default_context()).try_shutdown()
+
+    threads = [threading.Thread(target=spin_or_stop, args=(ex,), name=f"executor-{i}", daemon=True)
+               for i, ex in enumerate(executors[1:], start=1)]
+    for thread in threads:
+        thread.start()
+    try:
+        spin_until_shutdown(executors[0], context)
+    finally:
+        (context or get_default_context()).try_shutdown()
+        for thread in threads:
+            thread.join(timeout=5.0)
+    if failures:
+        raise failures[0]
+
+
 def run_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
     """Entry point body for a node process.
 
@@ -293,9 +355,7 @@ def run_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
     node = None
     try:
         node = factory()
-        executor = MultiThreadedExecutor()
-        executor.add_node(node)
-        spin_until_shutdown(executor)
+        spin_nodes([node])
     except ConfigError as err:
         print(f"[{getattr(factory, '__name__', 'node')}] configuration error: {err}", file=sys.stderr)
         return 2

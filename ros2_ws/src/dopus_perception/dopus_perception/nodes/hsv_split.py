@@ -49,6 +49,8 @@ def nearest_pose(poses: deque[PoseStamped], stamp_ns: int) -> PoseStamped:
 class HsvSplitNode(Node):
     """Thin ROS shell around :func:`dopus_perception.hsv.split_screen`."""
 
+    SINGLE_THREADED_EXECUTOR = True  # short callbacks: no pool hand-off per screen (dopus_common.ros.spin_nodes)
+
     def __init__(self, **kwargs) -> None:
         super().__init__("hsv_split", **kwargs)
         self.cfg = declare_config(self, HsvSplitConfig)

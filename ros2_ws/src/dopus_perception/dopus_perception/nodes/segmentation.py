@@ -93,6 +93,8 @@ class FrameMailbox:
 class SegmentationNode(Node):
     """Thin ROS shell around :class:`dopus_perception.segmenter.Segmenter`."""
 
+    SINGLE_THREADED_EXECUTOR = True  # callbacks only fill the mailbox; the model runs in the worker thread
+
     def __init__(self, **kwargs) -> None:
         super().__init__("segmentation", **kwargs)
         self.cfg = declare_config(self, SegmentationNodeConfig)

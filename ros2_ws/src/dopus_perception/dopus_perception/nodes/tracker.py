@@ -67,6 +67,8 @@ def quality_message(header: Header, q: QualityResult) -> QualityStatus:
 
 
 class TrackerNode(Node):
+    SINGLE_THREADED_EXECUTOR = True  # short callbacks on shared state, serialised anyway (one callback group)
+
     def __init__(self, **kwargs) -> None:
         super().__init__("tracker", **kwargs)
         self.cfg = declare_config(self, TrackerConfig)
