@@ -1,9 +1,9 @@
 """End-to-end screening benchmark: runs `./dopus screen` and prints its latencies and real-time factor.
 
 What is measured (from the run's report.json):
-- segmentation latency (model forward per frame) and pipeline latency (the screen's send time, its
-  DDS source timestamp as the recording keeps it, -> the quality decision's receipt at the recorder),
-  median and p99;
+- segmentation latency (model forward per frame), mask latency (the screen's send time, its DDS source
+  timestamp as the recording keeps it, -> the segmentation result's receipt at the recorder) and pipeline
+  latency (the same send time -> the quality decision's receipt), median and p99;
 - the real-time factor: simulated sweep time / wall time of the whole graph run (start-up included).
 
     python3 benchmarks/bench_screen.py [--length-mm 100] [--volunteer 0] [--single-process] [--backend NAME]
@@ -54,13 +54,15 @@ def main() -> int:
         out = args.out or Path(tmp) / "screen"
         report, wall = run_screen(out, args)
     seg, pipe = report["segmentation_latency_ms"], report["pipeline_latency_ms"]
+    mask = report.get("mask_latency_ms") or {"p50": float("nan"), "p99": float("nan")}
     sim = report["total_time_s"] or 0.0
-    mode = "single process" if args.single_process else "one process per node"
+    mode = "single process" if args.single_process else "a process per node, the scanner group sharing one"
     print(f"./dopus screen, volunteer {args.volunteer}, {args.length_mm:.0f} mm, {mode}")
     if not report["sweep_completed"]:
         sys.exit(f"the sweep did not complete: {report['sweep_end_reason']}")
     print(f"  frames {report['frames']}, dropped {report['frames_dropped']}, Dice {report['dice_mean']:.3f}")
     print(f"  segmentation latency  p50 {seg['p50']:7.1f} ms   p99 {seg['p99']:7.1f} ms")
+    print(f"  mask latency          p50 {mask['p50']:7.1f} ms   p99 {mask['p99']:7.1f} ms  (screen -> mask)")
     print(f"  pipeline latency      p50 {pipe['p50']:7.1f} ms   p99 {pipe['p99']:7.1f} ms  (screen -> quality)")
     print(f"  sweep {sim:.1f} s simulated; graph wall {report['wall_time_s']:.1f} s (command {wall:.1f} s): "
           f"real-time factor {sim / report['wall_time_s']:.2f}x incl. start-up")

@@ -52,6 +52,8 @@ def test_short_screening_end_to_end(tmp_path, shipped_weights):
     assert report["sweep_completed"], report["sweep_end_reason"]
     assert report["masks"] >= 0.95 * report["screens"], (report["masks"], report["screens"])
     assert report["frames"] >= 15
+    mask_ms, quality_ms = report["mask_latency_ms"]["p50"], report["pipeline_latency_ms"]["p50"]
+    assert 0 < mask_ms < quality_ms, (mask_ms, quality_ms)  # the quality decision waits for the mask
     summary = json.loads((opt.out / "compounding.json").read_text())
     assert summary["voxels"] > 0 and summary["volume_dice"] > 0.2, summary
     for name in ("vessel.nrrd", "vessel.stl", "report.html", "report.json", "sweep.mcap"):

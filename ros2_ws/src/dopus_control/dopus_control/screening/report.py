@@ -36,6 +36,7 @@ class Frame:
     mask: np.ndarray | None = None
     label: np.ndarray | None = None
     inference_ms: float | None = None
+    mask_log_ns: int | None = None  # the segmentation result's receipt at the recorder
     quality_good: bool | None = None
     quality_log_ns: int | None = None
     reid_active: bool = False
@@ -84,7 +85,7 @@ def read_recording(path: Path, keep_screens: int = 0) -> Recording:
         elif topic == topics.SEGMENTATION:
             frame = rec.frame(msg.header.stamp)
             frame.mask = _image(msg.mask).copy()
-            frame.inference_ms = float(msg.inference_ms)
+            frame.inference_ms, frame.mask_log_ns = float(msg.inference_ms), log_ns
             rec.frames_dropped = max(rec.frames_dropped, int(msg.frames_dropped))
         elif topic == topics.QUALITY:
             frame = rec.frame(msg.header.stamp)
@@ -125,6 +126,12 @@ def _percentiles(values: list[float]) -> dict[str, float | None]:
     if not values:
         return {"p50": None, "p99": None}
     return {"p50": float(np.percentile(values, 50)), "p99": float(np.percentile(values, 99))}
+
+
+def _latencies_ms(frames: list[Frame], received: str) -> list[float]:
+    """Per frame: the screen's send time -> the ``received`` log time (``mask_log_ns``, ``quality_log_ns``)."""
+    return [(getattr(f, received) - f.screen_sent_ns) / 1e6 for f in frames
+            if getattr(f, received) is not None and f.screen_sent_ns is not None]
 
 
 def _stamp_ns(msg) -> int:
@@ -180,8 +187,7 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
     iou = np.array([s[1] for s in scores]) if scores else np.zeros(0)
     start, end = sweep_window(rec)
     in_sweep = [f for key, f in rec.frames.items() if start <= key <= end]
-    pipeline = [(f.quality_log_ns - f.screen_sent_ns) / 1e6 for f in in_sweep
-                if f.quality_log_ns is not None and f.screen_sent_ns is not None]
+    pipeline = _latencies_ms(in_sweep, "quality_log_ns")
     screens = sum(1 for f in in_sweep if f.screen_log_ns is not None)
     masks = sum(1 for f in in_sweep if f.mask is not None)
     compounding = compounding or {}
@@ -206,6 +212,7 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
         "surface_distance_mean_mm": surface.get("mean_mm"),
         "surface_distance_max_mm": surface.get("max_mm"),
         "segmentation_latency_ms": _percentiles([f.inference_ms for f in frames if f.inference_ms is not None]),
+        "mask_latency_ms": _percentiles(_latencies_ms(in_sweep, "mask_log_ns")),
         "pipeline_latency_ms": _percentiles(pipeline),
         "frames_dropped": int(max(rec.frames_dropped, screens - masks)),
         "per_frame": [
