@@ -50,6 +50,10 @@ CPU_BACKENDS = (
     "openvino_fp32", "openvino_bf16",
 )
 PAPER_GPU_MS = 9.0
+# the issue's goal: <= 15 ms per 320x320 frame on 2 threads of this CPU, where fp32 eager took 104 ms when it
+# was measured; the host's speed drifts ~1.3x, so the goal is checked as the speed-up it needs (6.9x)
+GOAL_MS, GOAL_FP32_MS = 15.0, 104.0
+GRAPH_GOAL_MS = 30.0
 
 
 def synthetic_sequence(n: int, size: int = 320, seed: int = 0) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
@@ -389,6 +393,18 @@ def print_table(results: dict[str, dict], baseline: str) -> None:
               f"{r['dice_vs_fp32']:>14.4f}{r['min_frame_dice']:>10.4f}{r['build_s']:>9.1f}")
 
 
+def print_goal(results: dict[str, dict], baseline: str) -> None:
+    """The per-frame goal as the speed-up over fp32 it needs, for the fastest backend of this run."""
+    base = results[baseline]["median_ms"]
+    name = min((n for n in results if n != baseline), key=lambda n: results[n]["median_ms"], default=None)
+    if name is None:
+        return
+    need, got = GOAL_FP32_MS / GOAL_MS, base / results[name]["median_ms"]
+    print(f"goal <= {GOAL_MS:g} ms where eager_fp32 takes {GOAL_FP32_MS:g} ms = >= {need:.2f}x over eager_fp32 "
+          f"(this run: {base:.1f} ms): {name} {got:.2f}x, {GOAL_FP32_MS / got:.1f} ms at that speed "
+          f"({'met' if got >= need else 'not met'}; {results[name]['median_ms']:.1f} ms as measured)")
+
+
 def pacing(args: argparse.Namespace) -> str:
     if not args.pace_fps:
         return ", back to back"
@@ -443,6 +459,8 @@ def main() -> int:
           f"{os.getloadavg()[0]:.1f}", flush=True)
     results = measure(build_segmenters(model, names, args.size), frames, args.rounds, args.pace_fps, args.pace_spin)
     print_table(results, "eager_fp32")
+    if args.size == 320 and args.threads == 2 and not args.pace_fps:
+        print_goal(results, "eager_fp32")
     print(f"HSV split (1600x900 screen -> 2 x {args.size}^2): {hsv_split_ms():.2f} ms median")
     for name in ("cuda_fp32", "cuda_fp16"):
         if name in results:
@@ -464,7 +482,8 @@ def main() -> int:
                 g = graph_latency(model, args.graph_backend, graph_screens, layout=layout, checkpoint=checkpoint,
                                   threads=args.graph_threads)
                 results[f"graph_{layout}"] = g
-                print(f"  {layout:12s} median {g['median_ms']:6.1f} ms, p99 {g['p99_ms']:6.1f} ms, "
+                print(f"  {layout:12s} median {g['median_ms']:6.1f} ms (goal <= {GRAPH_GOAL_MS:g}), "
+                      f"p99 {g['p99_ms']:6.1f} ms, "
                       f"{g['masks']}/{g['frames']} masks; medians screen -> duplex {g['screen_to_duplex_ms']:.1f} ms, "
                       f"duplex -> mask {g['duplex_to_mask_ms']:.1f} ms (in the node {g['node_processing_ms']:.1f} ms, "
                       f"model {g['node_inference_ms']:.1f} ms)  ({how})", flush=True)
