@@ -52,7 +52,7 @@ CPU_BACKENDS = (
 PAPER_GPU_MS = 9.0
 # the issue's goal: <= 15 ms per 320x320 frame on 2 threads of this CPU, where fp32 eager took 104 ms when it
 # was measured; the host's speed drifts ~1.3x, so the goal is checked as the speed-up it needs (6.9x)
-GOAL_MS, GOAL_FP32_MS = 15.0, 104.0
+GOAL_MS, GOAL_FP32_MS, GOAL_DICE = 15.0, 104.0, 0.99
 GRAPH_GOAL_MS = 30.0
 
 
@@ -394,9 +394,12 @@ def print_table(results: dict[str, dict], baseline: str) -> None:
 
 
 def print_goal(results: dict[str, dict], baseline: str) -> None:
-    """The per-frame goal as the speed-up over fp32 it needs, for the fastest backend of this run."""
+    """The per-frame goal as the speed-up over fp32 it needs, for the fastest CPU backend of this run whose
+    masks agree with fp32's (Dice >= GOAL_DICE)."""
     base = results[baseline]["median_ms"]
-    name = min((n for n in results if n != baseline), key=lambda n: results[n]["median_ms"], default=None)
+    agreeing = [n for n in results if n != baseline and BACKENDS[n].device == "cpu"
+                and results[n]["dice_vs_fp32"] >= GOAL_DICE]
+    name = min(agreeing, key=lambda n: results[n]["median_ms"], default=None)
     if name is None:
         return
     need, got = GOAL_FP32_MS / GOAL_MS, base / results[name]["median_ms"]

@@ -293,13 +293,14 @@ def wants_single_thread(node: Node) -> bool:
 
     A MultiThreadedExecutor hands every ready callback from its waiting thread to a pool thread; on this
     2-core VM that hand-off costs ~1 ms per message, paid again at every node on the way from a screen to a
-    mask (``benchmarks/bench_segmentation.py --graph``: 27 ms -> 19 ms screen to mask).
+    mask (``benchmarks/bench_segmentation.py --graph``, alternating runs: 26.2-29.6 ms screen to mask with
+    one MultiThreadedExecutor per process, 24.0-26.9 ms so; docs/perception/README.md).
     """
     return bool(getattr(node, "SINGLE_THREADED_EXECUTOR", False))
 
 
 def executors_for(nodes: Iterable[Node]) -> list[Executor]:
-    """Executors for the nodes of one process, each node added to its own: a SingleThreadedExecutor per
+    """Executors for the nodes of one process, every node added to one of them: a SingleThreadedExecutor per
     node that asks for one (:func:`wants_single_thread`), one MultiThreadedExecutor for all the others —
     like rclcpp's isolated component container, where no node's callbacks wait behind another's."""
     executors: list[Executor] = []
@@ -320,7 +321,10 @@ def executors_for(nodes: Iterable[Node]) -> list[Executor]:
 def spin_nodes(nodes: list[Node], context: Context | None = None) -> None:
     """Spin ``nodes`` on :func:`executors_for` until the context ends; this thread spins the first executor,
     a thread each the others. A callback that raises in any of them shuts the context down (the whole
-    process stops, as with one executor) and is re-raised here."""
+    process stops, as with one executor) and is re-raised here. ``context``: default, the nodes' own."""
+    if not nodes:
+        raise ValueError("spin_nodes needs at least one node")
+    context = context if context is not None else nodes[0].context
     executors = executors_for(nodes)
     failures: list[BaseException] = []
 
@@ -329,7 +333,7 @@ def spin_nodes(nodes: list[Node], context: Context | None = None) -> None:
             spin_until_shutdown(executor, context)
         except BaseException as exc:  # noqa: BLE001 - handed to the main thread
             failures.append(exc)
-            (context or get_default_context()).try_shutdown()
+            context.try_shutdown()
 
     threads = [threading.Thread(target=spin_or_stop, args=(ex,), name=f"executor-{i}", daemon=True)
                for i, ex in enumerate(executors[1:], start=1)]
@@ -338,7 +342,7 @@ def spin_nodes(nodes: list[Node], context: Context | None = None) -> None:
     try:
         spin_until_shutdown(executors[0], context)
     finally:
-        (context or get_default_context()).try_shutdown()
+        context.try_shutdown()
         for thread in threads:
             thread.join(timeout=5.0)
     if failures:
