@@ -5,8 +5,6 @@ from __future__ import annotations
 import threading
 import time
 
-import pytest
-import rclpy
 from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor
 from rclpy.node import Node
 from std_msgs.msg import String
@@ -44,16 +42,8 @@ class Listener(Node):
         self.threads.add(threading.current_thread().name)
 
 
-@pytest.fixture
-def context(ros_domain_id):
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx, domain_id=ros_domain_id)
-    yield ctx
-    ctx.try_shutdown()
-
-
-def test_single_threaded_nodes_get_an_executor_each_the_others_share_one(context) -> None:
-    nodes = [Talker(context), Listener(context), Talker(context), Listener(context)]
+def test_single_threaded_nodes_get_an_executor_each_the_others_share_one(ros_context) -> None:
+    nodes = [Talker(ros_context), Listener(ros_context), Talker(ros_context), Listener(ros_context)]
     try:
         executors = executors_for(nodes)
         kinds = [type(ex) for ex in executors]
@@ -85,27 +75,27 @@ def spin_in_thread(nodes: list[Node], context) -> tuple[threading.Thread, list[B
     return thread, errors
 
 
-def test_spin_nodes_delivers_and_returns_when_the_context_ends(context) -> None:
-    talker, listener = Talker(context), Listener(context)
-    thread, errors = spin_in_thread([talker, listener], context)
+def test_spin_nodes_delivers_and_returns_when_the_context_ends(ros_context) -> None:
+    talker, listener = Talker(ros_context), Listener(ros_context)
+    thread, errors = spin_in_thread([talker, listener], ros_context)
     deadline = time.monotonic() + 10.0
     while len(listener.heard) < 3 and time.monotonic() < deadline:
         time.sleep(0.01)
     assert listener.heard[:3] == ["hi"] * 3
     assert len(listener.threads) == 1  # one thread of its own runs every callback
-    context.try_shutdown()
+    ros_context.try_shutdown()
     thread.join(timeout=10.0)
     assert not thread.is_alive() and not errors
     talker.destroy_node()
     listener.destroy_node()
 
 
-def test_a_failing_callback_in_any_executor_stops_the_process_and_is_raised(context) -> None:
-    listener, talker = Listener(context), Talker(context, fail=True)  # the talker runs in a side thread
-    thread, errors = spin_in_thread([listener, talker], context)
+def test_a_failing_callback_in_any_executor_stops_the_process_and_is_raised(ros_context) -> None:
+    listener, talker = Listener(ros_context), Talker(ros_context, fail=True)  # the talker runs in a side thread
+    thread, errors = spin_in_thread([listener, talker], ros_context)
     thread.join(timeout=10.0)
     assert not thread.is_alive()
     assert len(errors) == 1 and "talker broke" in str(errors[0])
-    assert not context.ok()
+    assert not ros_context.ok()
     talker.destroy_node()
     listener.destroy_node()
