@@ -187,7 +187,6 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
     iou = np.array([s[1] for s in scores]) if scores else np.zeros(0)
     start, end = sweep_window(rec)
     in_sweep = [f for key, f in rec.frames.items() if start <= key <= end]
-    pipeline = _latencies_ms(in_sweep, "quality_log_ns")
     screens = sum(1 for f in in_sweep if f.screen_log_ns is not None)
     masks = sum(1 for f in in_sweep if f.mask is not None)
     compounding = compounding or {}
@@ -213,7 +212,7 @@ def build_report(recording_path: Path, volunteer: int, reid_enabled: bool, wall_
         "surface_distance_max_mm": surface.get("max_mm"),
         "segmentation_latency_ms": _percentiles([f.inference_ms for f in frames if f.inference_ms is not None]),
         "mask_latency_ms": _percentiles(_latencies_ms(in_sweep, "mask_log_ns")),
-        "pipeline_latency_ms": _percentiles(pipeline),
+        "pipeline_latency_ms": _percentiles(_latencies_ms(in_sweep, "quality_log_ns")),
         "frames_dropped": int(max(rec.frames_dropped, screens - masks)),
         "per_frame": [
             {"stamp_s": f.stamp_ns * 1e-9, "dice": d, "iou": i, "reid_active": f.reid_active,
