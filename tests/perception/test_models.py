@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+
 import pytest
 import torch
 
@@ -12,6 +14,7 @@ from dopus_perception.models import (
     build_model,
     count_parameters,
 )
+from dopus_perception.models.blocks import SplitUpBlock, UpBlock, split_skip_concats
 from dopus_perception.models.convgru import ConvGRU, ConvGRUCell
 
 SIZE = 32  # smallest size divisible by 16 that still leaves a 2x2 bottleneck
@@ -76,6 +79,26 @@ def test_history_changes_the_output_and_reset_restores_it(name: str) -> None:
         after_reset, _ = model(probe, zero_state)
     assert (after_history - fresh).abs().max() > 1e-4
     torch.testing.assert_close(after_reset, fresh)
+
+
+@pytest.mark.parametrize("name", MODEL_NAMES)
+def test_split_skip_concats_computes_the_same_function(name: str) -> None:
+    """The inference rewrite (decoder concat + conv -> two summed convs) changes no output or state."""
+    torch.manual_seed(0)
+    model = build_model(name).train()
+    with torch.no_grad():
+        model(frames(1, seed=3, batch=2)[0])  # BN statistics that are not the identity
+    model.eval()
+    split = split_skip_concats(copy.deepcopy(model))
+    assert not any(isinstance(m, UpBlock) for m in split.modules())
+    assert sum(isinstance(m, SplitUpBlock) for m in split.modules()) == len(model.filters) - 1
+    state = split_state = None
+    with torch.no_grad():
+        for x in frames(2, seed=4):
+            (expected, state), (got, split_state) = model(x, state), split(x, split_state)
+            torch.testing.assert_close(got, expected, atol=1e-5, rtol=1e-4)
+            for a, b in zip(split_state or (), state or (), strict=True):
+                torch.testing.assert_close(a, b, atol=1e-5, rtol=1e-4)
 
 
 @pytest.mark.parametrize("name", [n for n in MODEL_NAMES if n not in RECURRENT])

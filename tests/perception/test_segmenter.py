@@ -168,6 +168,21 @@ def test_openvino_backend_carries_the_state_and_agrees_with_eager(seg: Segmenter
         np.testing.assert_array_equal(out.mask, np.where(out.prob > 0.5, 255, 0))
 
 
+def test_openvino_backend_keeps_the_state_inside_and_refuses_a_stale_one() -> None:
+    runner = InferenceRunner(small_model(), "openvino_fp32", SIZE)
+    x = runner.to_tensor(*frame(50))
+    zero = runner.init_state()
+    assert len(zero) == 1 and isinstance(zero[0], inference.KeptState)
+    first, _, state = runner.run(x, zero)
+    second, _, newer = runner.run(x, state)
+    assert (second - first).abs().max() > 1e-5  # the history was carried inside the model
+    torch.testing.assert_close(runner.run(x, runner.init_state())[0], first)  # a new sweep starts from zeros
+    with pytest.raises(BackendError, match="continues only from the state its last run returned"):
+        runner.run(x, newer)  # two runs old
+    with pytest.raises(BackendError, match="continues only from"):
+        runner.run(x, ())
+
+
 def test_openvino_conversion_sends_no_usage_telemetry(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """The converter's telemetry writes its client id and counters under ~/intel before it sends anything."""
     monkeypatch.setenv("HOME", str(tmp_path))

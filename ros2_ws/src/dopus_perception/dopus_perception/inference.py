@@ -8,9 +8,11 @@ channels_last. Measured on the 2-core AMX CPU here (``benchmarks/bench_segmentat
 speed is ``openvino_bf16`` < ``inductor_bf16`` < ``jit_bf16`` < ``eager_bf16`` < ``inductor_fp32`` <
 ``eager_fp32``; see docs/perception/README.md for the figures and the mask agreement with fp32.
 
-The recurrent state is a flat tuple of fp32 channels_last tensors for every backend (the ConvGRU blends
-in the state's dtype while its convolutions run in the weights' dtype); the pipeline returns it
-channels_last so that compiled graphs see the same strides on every call.
+The recurrent state is a flat tuple of fp32 channels_last tensors for the torch backends (the ConvGRU
+blends in the state's dtype while its convolutions run in the weights' dtype); the pipeline returns it
+channels_last so that compiled graphs see the same strides on every call. OpenVINO keeps the state
+inside the compiled model, in the plugin's precision (bf16 for ``openvino_bf16``: Dice vs fp32 stays
+0.999 over 160 frames of one sweep at 320²), and hands out a :class:`KeptState` token instead.
 """
 
 from __future__ import annotations
@@ -28,6 +30,8 @@ import numpy as np
 import torch
 from torch import nn
 from torch.nn.utils.fusion import fuse_conv_bn_eval
+
+from .models.blocks import split_skip_concats
 
 log = logging.getLogger(__name__)
 CL = torch.channels_last
@@ -65,7 +69,7 @@ BACKENDS: dict[str, BackendSpec] = {
         BackendSpec("inductor_fp32", "cpu", torch.float32, "inductor", description="fp32, torch.compile (freezing)"),
         BackendSpec("inductor_bf16", "cpu", torch.bfloat16, "inductor", description="bf16, torch.compile (freezing)"),
         BackendSpec("openvino_bf16", "cpu", torch.bfloat16, "openvino",
-                    description="OpenVINO CPU plugin, bf16 inference precision (AMX)"),
+                    description="OpenVINO CPU plugin, bf16 inference precision (AMX), state kept in the model"),
         BackendSpec("openvino_fp32", "cpu", torch.float32, "openvino", description="OpenVINO CPU plugin, fp32"),
         BackendSpec("cuda_fp32", "cuda", torch.float32, "eager", description="CUDA fp32 eager"),
         BackendSpec("cuda_fp16", "cuda", torch.float16, "eager", autocast=True, description="CUDA fp16 autocast"),
@@ -142,23 +146,48 @@ def import_openvino() -> types.ModuleType:
     return openvino
 
 
+class KeptState:
+    """The recurrent state of a backend that keeps it inside its compiled model: a token, not the tensors.
+
+    A run continues from the state only if it is the one the backend's last run returned; the token
+    from ``init_state()`` starts a new sweep.
+    """
+
+    __slots__ = ("zero",)
+
+    def __init__(self, zero: bool = False) -> None:
+        self.zero = zero
+
+
 class OpenVinoFunction:
     """A pipeline converted to an OpenVINO model with static shapes and compiled for the CPU plugin.
 
-    Called like the pipeline (torch tensors in and out). The plugin runs as many threads as torch is set
-    to (``torch.get_num_threads()``, the node's ``num_threads``), one stream, latency first, and is not
-    pinned to cores: on a machine shared with the rest of the graph the scheduler may move it off a
-    busy core. Outputs are copied out of the request's buffers, so that a state fed back in next frame
-    is never overwritten while it is read.
+    Called like the pipeline (torch tensors in and out). The recurrent state stays inside the compiled
+    model as OpenVINO variables (each state input is read from, and each state output assigned to, a
+    variable), in the plugin's own layout and precision: no state crosses into Python and back each
+    frame, and no reorder to and from a plain layout runs (the same frame 1.15× faster at 320²). The
+    state in and out of a call is therefore a :class:`KeptState` token.
+
+    The plugin runs as many threads as torch is set to (``torch.get_num_threads()``, the node's
+    ``num_threads``), one stream, latency first, and is not pinned to cores: on a machine shared with the
+    rest of the graph the scheduler may move it off a busy core. Outputs are copied out of the request's
+    buffers, which the next frame overwrites.
     """
 
     def __init__(self, pipeline: nn.Module, example: tuple[torch.Tensor, ...], dtype: torch.dtype) -> None:
         ov = import_openvino()
+        from openvino import passes
 
         contiguous = tuple(t.contiguous() for t in example)
         with torch.no_grad():
             model = ov.convert_model(pipeline, example_input=contiguous)
         model.reshape({port: ov.PartialShape(list(t.shape)) for port, t in zip(model.inputs, contiguous, strict=True)})
+        self.recurrent = len(example) > 1
+        if self.recurrent:  # inputs: frame, *state; outputs: prob, mask, *state
+            manager = passes.Manager()
+            manager.register_pass(passes.MakeStateful(list(zip(model.get_parameters()[1:], model.get_results()[2:],
+                                                               strict=True))))
+            manager.run_passes(model)
         config = {
             "INFERENCE_PRECISION_HINT": "bf16" if dtype == torch.bfloat16 else "f32",
             "INFERENCE_NUM_THREADS": torch.get_num_threads(),
@@ -168,12 +197,29 @@ class OpenVinoFunction:
         }
         self.compiled = ov.Core().compile_model(model, "CPU", config)
         self._request = self.compiled.create_infer_request()
+        self._last: KeptState | None = None
 
-    def __call__(self, *inputs: torch.Tensor) -> tuple[torch.Tensor, ...]:
-        arrays = [np.ascontiguousarray(t.numpy()) for t in inputs]
-        self._request.infer(arrays, share_inputs=True)
-        return tuple(torch.from_numpy(self._request.get_output_tensor(i).data.copy())
-                     for i in range(len(self.compiled.outputs)))
+    def init_state(self) -> tuple[KeptState, ...]:
+        """The start of a sweep (an empty tuple for a model without state)."""
+        return (KeptState(zero=True),) if self.recurrent else ()
+
+    def __call__(self, frame: torch.Tensor, *state: KeptState) -> tuple[torch.Tensor | KeptState, ...]:
+        if self.recurrent:
+            self._continue_from(state)
+        self._request.infer([np.ascontiguousarray(frame.numpy())], share_inputs=True)
+        prob, mask = (torch.from_numpy(self._request.get_output_tensor(i).data.copy()) for i in (0, 1))
+        if not self.recurrent:
+            return prob, mask
+        self._last = KeptState()
+        return prob, mask, self._last
+
+    def _continue_from(self, state: tuple[KeptState, ...]) -> None:
+        token = state[0] if len(state) == 1 else None
+        if isinstance(token, KeptState) and token.zero:
+            self._request.reset_state()
+        elif token is None or token is not self._last:
+            raise BackendError("the OpenVINO backend keeps the recurrent state inside the compiled model: it "
+                               "continues only from the state its last run returned, or from init_state()")
 
 
 class InferenceRunner:
@@ -207,8 +253,14 @@ class InferenceRunner:
         return self.spec.name
 
     def _prepare(self, model: nn.Module) -> nn.Module:
-        """A private copy: BN folded in fp32, then cast to the backend's weight dtype, channels_last."""
+        """A private copy: BN folded in fp32, then cast to the backend's weight dtype, channels_last.
+
+        For OpenVINO the decoder's skip concatenations are also split into summed convolutions (see
+        ``models.blocks.SplitUpBlock``; the same function, 1.04× faster there).
+        """
         model = fold_batchnorm(copy.deepcopy(model).float().eval())
+        if self.spec.mode == "openvino":
+            split_skip_concats(model)
         return model.to(self.device, self.spec.weights_dtype, memory_format=CL)
 
     def _check_supported(self) -> None:
@@ -250,8 +302,10 @@ class InferenceRunner:
 
         return inductor_config.patch(freezing=True)
 
-    def init_state(self) -> tuple[torch.Tensor, ...]:
+    def init_state(self) -> tuple[torch.Tensor | KeptState, ...]:
         """The zero state of a new sweep (an empty tuple for non-recurrent models)."""
+        if isinstance(self._fn, OpenVinoFunction):
+            return self._fn.init_state()
         return self._zero_state
 
     def to_tensor(self, bmode: np.ndarray, doppler: np.ndarray) -> torch.Tensor:
@@ -261,9 +315,13 @@ class InferenceRunner:
 
     @torch.no_grad()
     def run(
-        self, frame_u8: torch.Tensor, state: tuple[torch.Tensor, ...]
-    ) -> tuple[torch.Tensor, torch.Tensor, tuple[torch.Tensor, ...]]:
-        """-> (prob (1, H, W) float32, mask (1, H, W) uint8 0/255, new state); on the backend's device."""
+        self, frame_u8: torch.Tensor, state: tuple[torch.Tensor | KeptState, ...]
+    ) -> tuple[torch.Tensor, torch.Tensor, tuple[torch.Tensor | KeptState, ...]]:
+        """-> (prob (1, H, W) float32, mask (1, H, W) uint8 0/255, new state); on the backend's device.
+
+        ``state`` is what ``init_state()`` or the previous run returned (a :class:`KeptState` token for
+        OpenVINO, whose state never leaves the compiled model).
+        """
         if self.spec.autocast:
             with torch.autocast(self.device.type, dtype=self.spec.dtype):
                 out = self._fn(frame_u8, *state)

@@ -102,6 +102,47 @@ class UpBlock(nn.Module):
         return self.conv(torch.cat([*skips, self.up(x)], dim=1))
 
 
+def _input_channels(conv: nn.Conv2d, channels: slice, bias: bool) -> nn.Conv2d:
+    """A copy of ``conv`` that reads only the input ``channels`` (its weights cut along the input axis)."""
+    weight = conv.weight[:, channels]
+    part = nn.Conv2d(weight.shape[1], conv.out_channels, conv.kernel_size, conv.stride, conv.padding, conv.dilation,
+                     bias=bias).to(weight.device, weight.dtype)
+    with torch.no_grad():
+        part.weight.copy_(weight)
+        if bias:
+            part.bias.copy_(conv.bias)
+    return part
+
+
+class SplitUpBlock(nn.Module):
+    """The function of a trained :class:`UpBlock` without its concatenated tensor, for inference.
+
+    The first convolution is cut along its input channels: ``conv(cat[skip, up]) = conv_skip(skip) +
+    conv_up(up)`` with the same weights. On OpenVINO's CPU plugin a channel concat of a few channels at
+    full resolution runs a reference kernel, while the sum fuses into the second convolution.
+    """
+
+    def __init__(self, block: UpBlock) -> None:
+        super().__init__()
+        first = block.conv[0]
+        skip_ch = first.in_channels - block.up.out_channels
+        self.up = block.up
+        self.conv_skip = _input_channels(first, slice(0, skip_ch), bias=False)
+        self.conv_up = _input_channels(first, slice(skip_ch, None), bias=first.bias is not None)
+        self.rest = nn.Sequential(*list(block.conv)[1:])
+
+    def forward(self, x: torch.Tensor, skips: Sequence[torch.Tensor]) -> torch.Tensor:
+        skip = torch.cat(list(skips), dim=1) if len(skips) > 1 else skips[0]
+        return self.rest(self.conv_skip(skip) + self.conv_up(self.up(x)))
+
+
+def split_skip_concats(model: nn.Module) -> nn.Module:
+    """Replace every :class:`UpBlock` of ``model``'s decoders by its :class:`SplitUpBlock` (in place)."""
+    for decoder in [m for m in model.modules() if isinstance(m, Decoder)]:
+        decoder.ups = nn.ModuleList(SplitUpBlock(up) if isinstance(up, UpBlock) else up for up in decoder.ups)
+    return model
+
+
 class Decoder(nn.Module):
     """U-Net decoder: one :class:`UpBlock` per level above the bottleneck, then a 1×1 head (logits).
 
