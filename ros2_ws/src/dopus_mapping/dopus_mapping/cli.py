@@ -58,8 +58,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, default=None,
                    help="output directory for --rerun (default: rerun_<checkpoint name> beside FILE)")
     p.add_argument("--backend", default=None,
-                   help="segmentation backend for --rerun perception (default: jit_bf16 where the CPU has bf16, "
-                        "else eager_fp32; cuda_fp32 on a GPU; 'auto' may spend minutes in torch.compile)")
+                   help="segmentation backend for --rerun perception (default: the screening's, openvino_bf16 "
+                        "where the CPU has bf16; cuda_fp32 on a GPU; 'auto' may spend minutes in torch.compile)")
     p.add_argument("--volunteer", type=int, default=None,
                    help="volunteer for the --rerun report (default: the original report.json beside FILE, else 0)")
     p.add_argument("--reid", action=argparse.BooleanOptionalAction, default=None,

@@ -238,7 +238,8 @@ class InferenceRunner:
         self._pipeline = Pipeline(model, self.spec.weights_dtype).eval()
         example = torch.zeros(1, 2, *self.input_size, dtype=torch.uint8, device=self.device)
         state = model.init_state(example.float()) if self.recurrent else None
-        # fp32 state for every backend: see models.convgru (the blend is not rounded to bf16 each frame)
+        # fp32 state for the torch backends: see models.convgru (the blend is not rounded to bf16 each frame);
+        # OpenVINO converts with it and then keeps its own (see OpenVinoFunction)
         self._zero_state: tuple[torch.Tensor, ...] = (
             tuple(s.float().contiguous(memory_format=CL) for s in state) if state is not None else ()
         )
