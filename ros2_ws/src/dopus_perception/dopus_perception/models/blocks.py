@@ -20,6 +20,11 @@ def select(x: torch.Tensor, inputs: str) -> torch.Tensor:
     return x[:, CHANNELS[inputs]]
 
 
+def cat_channels(tensors: Sequence[torch.Tensor]) -> torch.Tensor:
+    """The tensors concatenated along the channels (the tensor itself when there is one)."""
+    return torch.cat(list(tensors), dim=1) if len(tensors) > 1 else tensors[0]
+
+
 def check_input(x: torch.Tensor, levels: int) -> None:
     """Reject input that is not (B, 2, H, W) with H, W divisible by ``2**(levels-1)``."""
     if torch.jit.is_tracing():  # shapes are fixed by the example input of a trace
@@ -132,8 +137,7 @@ class SplitUpBlock(nn.Module):
         self.rest = nn.Sequential(*list(block.conv)[1:])
 
     def forward(self, x: torch.Tensor, skips: Sequence[torch.Tensor]) -> torch.Tensor:
-        skip = torch.cat(list(skips), dim=1) if len(skips) > 1 else skips[0]
-        return self.rest(self.conv_skip(skip) + self.conv_up(self.up(x)))
+        return self.rest(self.conv_skip(cat_channels(skips)) + self.conv_up(self.up(x)))
 
 
 def split_skip_concats(model: nn.Module) -> nn.Module:
@@ -174,7 +178,7 @@ class Decoder(nn.Module):
         """``skips[k]`` are the tensors concatenated at the k-th level, finest first."""
         x = bottleneck
         for up, gate, level_skips in zip(self.ups, self.gates, reversed(skips), strict=True):
-            cat = torch.cat(list(level_skips), dim=1) if len(level_skips) > 1 else level_skips[0]
+            cat = cat_channels(level_skips)
             if isinstance(gate, AttentionGate):
                 cat = gate(cat, x)
             x = up(x, [cat])
