@@ -53,8 +53,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="dopus-bench-screen-") as tmp:
         out = args.out or Path(tmp) / "screen"
         report, wall = run_screen(out, args)
-    seg, pipe = report["segmentation_latency_ms"], report["pipeline_latency_ms"]
-    mask = report.get("mask_latency_ms") or {"p50": float("nan"), "p99": float("nan")}
+    seg, mask, pipe = report["segmentation_latency_ms"], report["mask_latency_ms"], report["pipeline_latency_ms"]
     sim = report["total_time_s"] or 0.0
     mode = "single process" if args.single_process else "a process per node, the scanner group sharing one"
     print(f"./dopus screen, volunteer {args.volunteer}, {args.length_mm:.0f} mm, {mode}")
